@@ -1,0 +1,67 @@
+# Turntable 3D scanner: one build for the host program, the shared protocol code,
+# the tests and (through a cross build) the ATmega328P firmware.
+cmake_minimum_required(VERSION 3.25)
+project(turntable_scanner VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SCANNER_WERROR "Treat compiler warnings as errors" OFF)
+option(SCANNER_SANITIZE "Build host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SCANNER_BUILD_FIRMWARE "Cross-build the AVR firmware when avr-gcc is installed" ON)
+option(SCANNER_BUILD_TESTS "Build the GoogleTest suites and register them with CTest" ON)
+set(SCANNER_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Reference data (Middlebury rings, bunny mesh) used by tests and the simulator")
+set(FLASH_PORT "/dev/ttyACM0" CACHE STRING "Serial port of the board for the flash target")
+
+add_compile_options(-Wall -Wextra)
+if(SCANNER_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SCANNER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(protocol)
+add_subdirectory(firmware)   # host build of the board-independent firmware core
+add_subdirectory(host)
+
+# The real firmware: a separate CMake project configured with the avr-gcc toolchain.
+find_program(AVR_GXX avr-g++)
+set(FIRMWARE_DIR "${CMAKE_BINARY_DIR}/firmware-avr")
+set(FIRMWARE_ELF "${FIRMWARE_DIR}/turntable.elf")
+set(FIRMWARE_HEX "${FIRMWARE_DIR}/turntable.hex")
+if(SCANNER_BUILD_FIRMWARE AND AVR_GXX)
+  include(ExternalProject)
+  ExternalProject_Add(firmware-avr
+    SOURCE_DIR "${CMAKE_SOURCE_DIR}/firmware"
+    BINARY_DIR "${FIRMWARE_DIR}"
+    CMAKE_ARGS
+      -DCMAKE_TOOLCHAIN_FILE=${CMAKE_SOURCE_DIR}/firmware/cmake/avr-gcc.cmake
+      -DCMAKE_BUILD_TYPE=MinSizeRel
+      -DSCANNER_WERROR=${SCANNER_WERROR}
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS "${FIRMWARE_ELF}" "${FIRMWARE_HEX}")
+  add_custom_target(flash
+    COMMAND avrdude -c arduino -p m328p -b 115200 -P ${FLASH_PORT} -D -U flash:w:${FIRMWARE_HEX}:i
+    DEPENDS firmware-avr
+    COMMENT "Flashing ${FIRMWARE_HEX} to ${FLASH_PORT}"
+    USES_TERMINAL)
+  set(SCANNER_HAVE_FIRMWARE ON)
+else()
+  message(WARNING "avr-g++ not found: the firmware cross build is skipped "
+                  "(install gcc-avr avr-libc binutils-avr, or run scripts/install-deps.sh)")
+  set(SCANNER_HAVE_FIRMWARE OFF)
+endif()
+
+if(SCANNER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

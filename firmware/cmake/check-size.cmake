@@ -1,0 +1,33 @@
+# Prints the firmware's flash and RAM use and fails when it outgrows the ATmega328P:
+# 32,256 bytes of flash (Optiboot keeps the last 512) and 2,048 bytes of RAM of which at
+# least 512 must stay free for the stack. Run as: cmake -DAVR_SIZE=... -DELF=... -P check-size.cmake
+set(FLASH_LIMIT 32256)
+set(RAM_TOTAL 2048)
+set(STACK_RESERVE 512)
+
+execute_process(COMMAND ${AVR_SIZE} -A ${ELF} OUTPUT_VARIABLE sections RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "avr-size failed on ${ELF}")
+endif()
+set(text 0)
+set(data 0)
+set(bss 0)
+set(noinit 0)
+foreach(section text data bss noinit)
+  if(sections MATCHES "\n\\.${section}[ \t]+([0-9]+)")
+    set(${section} ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+math(EXPR flash "${text} + ${data}")
+math(EXPR ram "${data} + ${bss} + ${noinit}")
+math(EXPR ram_limit "${RAM_TOTAL} - ${STACK_RESERVE}")
+math(EXPR flash_pct "100 * ${flash} / ${FLASH_LIMIT}")
+math(EXPR ram_pct "100 * ${ram} / ${RAM_TOTAL}")
+message(STATUS "firmware size: flash_bytes=${flash} (${flash_pct}% of ${FLASH_LIMIT}) "
+               "ram_bytes=${ram} (${ram_pct}% of ${RAM_TOTAL}, stack reserve ${STACK_RESERVE})")
+if(flash GREATER FLASH_LIMIT)
+  message(FATAL_ERROR "firmware too large: ${flash} bytes of flash > ${FLASH_LIMIT}")
+endif()
+if(ram GREATER ram_limit)
+  message(FATAL_ERROR "firmware uses ${ram} bytes of RAM: less than ${STACK_RESERVE} left for the stack")
+endif()

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The test command: installs what is missing, builds everything (host with ASan/UBSan, warnings
+# as errors, the AVR firmware) in build-test/, and runs every CTest test.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+bash scripts/install-deps.sh
+cmake -S . -B build-test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSCANNER_SANITIZE=ON -DSCANNER_WERROR=ON >/tmp/scanner-configure-test.log 2>&1 \
+  || { cat /tmp/scanner-configure-test.log; exit 1; }
+cmake --build build-test
+# Two cores: one test per core; the long end-to-end tests carry their own timeouts.
+ctest --test-dir build-test --output-on-failure -j 2 "$@"

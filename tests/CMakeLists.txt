@@ -1,0 +1,26 @@
+# Unit, integration and end-to-end tests, all registered with CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(protocol_tests
+  protocol/fixed_test.cpp
+  protocol/line_test.cpp)
+target_link_libraries(protocol_tests PRIVATE scanner_protocol GTest::gtest_main)
+gtest_discover_tests(protocol_tests)
+
+add_executable(firmware_core_tests
+  firmware/fake_hal.cpp
+  firmware/command_test.cpp)
+target_include_directories(firmware_core_tests PRIVATE firmware)
+target_link_libraries(firmware_core_tests PRIVATE firmware_core GTest::gtest_main)
+gtest_discover_tests(firmware_core_tests)
+
+add_subdirectory(host)
+
+if(SCANNER_HAVE_FIRMWARE)
+  # The cross-built image exists and fits the chip (the build already fails when it does not;
+  # this keeps the figures in the test log).
+  add_test(NAME firmware_image_fits_atmega328p
+    COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=avr-size -DELF=${FIRMWARE_ELF}
+            -P ${CMAKE_SOURCE_DIR}/firmware/cmake/check-size.cmake)
+endif()

@@ -1,0 +1,15 @@
+# scanhost as a user meets it: version, help, a bad flag, a subcommand not written yet.
+add_test(NAME scanhost_version COMMAND scanhost --version)
+set_tests_properties(scanhost_version PROPERTIES PASS_REGULAR_EXPRESSION "^scanhost ${PROJECT_VERSION}")
+
+add_test(NAME scanhost_help COMMAND scanhost --help)
+set_tests_properties(scanhost_help PROPERTIES PASS_REGULAR_EXPRESSION "selfcheck.*scan.*reconstruct")
+
+add_test(NAME scanhost_bad_flag_fails COMMAND scanhost --no-such-flag)
+set_tests_properties(scanhost_bad_flag_fails PROPERTIES WILL_FAIL ON)
+
+add_test(NAME scanhost_without_subcommand_fails COMMAND scanhost)
+set_tests_properties(scanhost_without_subcommand_fails PROPERTIES WILL_FAIL ON)
+
+add_test(NAME scanhost_selfcheck COMMAND scanhost selfcheck)
+set_tests_properties(scanhost_selfcheck PROPERTIES PASS_REGULAR_EXPRESSION "ok +colmap +COLMAP 3")
