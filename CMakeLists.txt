@@ -18,6 +18,9 @@ option(SCANNER_BUILD_TESTS "Build the GoogleTest suites and register them with C
 set(SCANNER_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Reference data (Middlebury rings, bunny mesh) used by tests and the simulator")
 set(FLASH_PORT "/dev/ttyACM0" CACHE STRING "Serial port of the board for the flash target")
+set(MACHINE_PROFILE "${CMAKE_SOURCE_DIR}/mechanics/profile/turntable.toml" CACHE FILEPATH
+    "Machine profile from which the firmware defaults are generated")
+set(MACHINE_DEFAULTS_DIR "${CMAKE_BINARY_DIR}/generated")
 
 add_compile_options(-Wall -Wextra)
 if(SCANNER_WERROR)
@@ -26,11 +29,15 @@ endif()
 if(SCANNER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's flow analysis gives false maybe-uninitialized warnings under ASan (in <regex>,
+  # <functional>); the release build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 add_subdirectory(protocol)
+add_subdirectory(host)       # also generates machine_defaults.h from the machine profile
 add_subdirectory(firmware)   # host build of the board-independent firmware core
-add_subdirectory(host)
+add_dependencies(firmware_core machine-defaults)
 
 # The real firmware: a separate CMake project configured with the avr-gcc toolchain.
 find_program(AVR_GXX avr-g++)
@@ -46,6 +53,8 @@ if(SCANNER_BUILD_FIRMWARE AND AVR_GXX)
       -DCMAKE_TOOLCHAIN_FILE=${CMAKE_SOURCE_DIR}/firmware/cmake/avr-gcc.cmake
       -DCMAKE_BUILD_TYPE=MinSizeRel
       -DSCANNER_WERROR=${SCANNER_WERROR}
+      -DMACHINE_DEFAULTS_DIR=${MACHINE_DEFAULTS_DIR}
+    DEPENDS machine-defaults
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS "${FIRMWARE_ELF}" "${FIRMWARE_HEX}")

@@ -17,13 +17,17 @@ set(CORE_SOURCES
 
 if(NOT CMAKE_CROSSCOMPILING)
   add_library(firmware_core STATIC ${CORE_SOURCES})
-  target_include_directories(firmware_core PUBLIC src)
+  target_include_directories(firmware_core PUBLIC src ${MACHINE_DEFAULTS_DIR})
   target_link_libraries(firmware_core PUBLIC scanner_protocol)
   set_target_properties(firmware_core PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
   return()
 endif()
 
 option(SCANNER_WERROR "Treat compiler warnings as errors" OFF)
+set(MACHINE_DEFAULTS_DIR "" CACHE PATH "Folder of the generated machine_defaults.h")
+if(NOT EXISTS "${MACHINE_DEFAULTS_DIR}/machine_defaults.h")
+  message(FATAL_ERROR "machine_defaults.h not found in '${MACHINE_DEFAULTS_DIR}': build from the top level")
+endif()
 set(CMAKE_CXX_STANDARD 14)
 set(CMAKE_CXX_EXTENSIONS ON)  # avr-libc's headers use GNU extensions
 add_compile_options(-Wall -Wextra)
@@ -34,7 +38,7 @@ endif()
 file(GLOB PROTOCOL_SOURCES CONFIGURE_DEPENDS "${PROTOCOL_DIR}/src/protocol/*.cpp")
 file(GLOB AVR_SOURCES CONFIGURE_DEPENDS src/avr/*.cpp)
 add_executable(turntable.elf ${CORE_SOURCES} ${AVR_SOURCES} ${PROTOCOL_SOURCES})
-target_include_directories(turntable.elf PRIVATE src "${PROTOCOL_DIR}/src")
+target_include_directories(turntable.elf PRIVATE src "${PROTOCOL_DIR}/src" "${MACHINE_DEFAULTS_DIR}")
 add_custom_command(TARGET turntable.elf POST_BUILD
   COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom turntable.elf turntable.hex
   COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${AVR_SIZE} -DELF=turntable.elf

@@ -4,12 +4,28 @@ find_package(spdlog CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 
+find_package(tomlplusplus CONFIG REQUIRED)
+
 add_library(scanhost_util STATIC src/util/process.cpp)
 target_include_directories(scanhost_util PUBLIC src)
 
+add_library(scanhost_profile STATIC src/profile/machine_profile.cpp)
+target_include_directories(scanhost_profile PUBLIC src)
+target_link_libraries(scanhost_profile PUBLIC tomlplusplus::tomlplusplus)
+
+# The firmware's defaults come from the machine profile: one source, two consumers.
+add_executable(make-machine-defaults src/profile/make_machine_defaults.cpp)
+target_link_libraries(make-machine-defaults PRIVATE scanhost_profile)
+add_custom_command(OUTPUT ${MACHINE_DEFAULTS_DIR}/machine_defaults.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${MACHINE_DEFAULTS_DIR}
+  COMMAND make-machine-defaults ${MACHINE_PROFILE} ${MACHINE_DEFAULTS_DIR}/machine_defaults.h
+  DEPENDS make-machine-defaults ${MACHINE_PROFILE}
+  COMMENT "machine_defaults.h from ${MACHINE_PROFILE}")
+add_custom_target(machine-defaults DEPENDS ${MACHINE_DEFAULTS_DIR}/machine_defaults.h)
+
 add_library(scanhost_app STATIC src/app/selfcheck.cpp)
 target_include_directories(scanhost_app PUBLIC src)
-target_link_libraries(scanhost_app PUBLIC scanhost_util scanner_protocol PkgConfig::LIBSERIALPORT spdlog::spdlog)
+target_link_libraries(scanhost_app PUBLIC scanhost_util scanhost_profile scanner_protocol PkgConfig::LIBSERIALPORT spdlog::spdlog)
 target_compile_definitions(scanhost_app PRIVATE
   SCANNER_DATA_DIR="${SCANNER_DATA_DIR}"
   SCANNER_FIRMWARE_HEX="${CMAKE_BINARY_DIR}/firmware-avr/turntable.hex")
