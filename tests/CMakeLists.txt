@@ -16,6 +16,7 @@ target_link_libraries(firmware_core_tests PRIVATE firmware_core GTest::gtest_mai
 gtest_discover_tests(firmware_core_tests)
 
 add_subdirectory(host)
+add_subdirectory(fuzz)
 
 if(SCANNER_HAVE_FIRMWARE)
   # The cross-built image exists and fits the chip (the build already fails when it does not;
