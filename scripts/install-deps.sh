@@ -17,8 +17,9 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests, fuzzing and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
-  # mechanics: render the printable parts to STL and check they are closed manifolds (~23 MB)
-  openscad admesh
+  # mechanics: render the printable parts (MCAD gears) to STL, check they are closed manifolds,
+  # read the wiring and BOM tables (~23 MB)
+  openscad openscad-mcad admesh libcsv-dev
 )
 
 missing=()
