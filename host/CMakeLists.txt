@@ -23,6 +23,14 @@ add_custom_command(OUTPUT ${MACHINE_DEFAULTS_DIR}/machine_defaults.h
   COMMENT "machine_defaults.h from ${MACHINE_PROFILE}")
 add_custom_target(machine-defaults DEPENDS ${MACHINE_DEFAULTS_DIR}/machine_defaults.h)
 
+add_library(scanhost_serial STATIC src/serial/serial_port.cpp src/serial/pty_port.cpp)
+target_include_directories(scanhost_serial PUBLIC src)
+target_link_libraries(scanhost_serial PUBLIC PkgConfig::LIBSERIALPORT)
+
+add_library(scanhost_board STATIC src/board/board_line.cpp src/board/board_client.cpp)
+target_include_directories(scanhost_board PUBLIC src)
+target_link_libraries(scanhost_board PUBLIC scanhost_serial scanner_protocol)
+
 add_library(scanhost_app STATIC src/app/selfcheck.cpp)
 target_include_directories(scanhost_app PUBLIC src)
 target_link_libraries(scanhost_app PUBLIC scanhost_util scanhost_profile scanner_protocol PkgConfig::LIBSERIALPORT spdlog::spdlog)

@@ -1,0 +1,143 @@
+#include "board/board_client.h"
+
+#include <random>
+
+#include "protocol/codes.h"
+
+namespace board {
+namespace {
+
+constexpr size_t kMaxCommandText = 64;  // leaves room for "N65535 " and "*hh" in a command line
+constexpr size_t kMaxRawLine = 512;     // garbage without line ends is not kept beyond this
+
+uint16_t random_seq() {
+  std::random_device device;
+  return static_cast<uint16_t>(std::uniform_int_distribution<int>(1, 65535)(device));
+}
+
+void check_command_text(const std::string& text) {
+  if (text.empty() || text.size() > kMaxCommandText) {
+    throw std::invalid_argument("command must be 1 to " + std::to_string(kMaxCommandText) + " characters");
+  }
+  for (char c : text) {
+    if (c < 0x20 || c > 0x7E || c == '*' || c == proto::kRealtimeStatus || c == proto::kRealtimeStop) {
+      throw std::invalid_argument("command '" + text + "' contains a character the protocol reserves");
+    }
+  }
+}
+
+}  // namespace
+
+BoardError::BoardError(int code, const std::string& text, const std::string& command)
+    : std::runtime_error("board refused '" + command + "': error " + std::to_string(code) + " " + text),
+      code_(code) {}
+
+BoardClient::BoardClient(serial::ByteStream& stream, ClientOptions options)
+    : stream_(stream), options_(options), seq_(options.first_seq.value_or(random_seq())) {}
+
+std::optional<BoardLine> BoardClient::read_line(Clock::time_point deadline) {
+  for (;;) {
+    while (!pending_bytes_.empty()) {
+      const char c = pending_bytes_.front();
+      pending_bytes_.erase(0, 1);
+      const bool line_end = c == '\n' || c == '\r';
+      if (!line_end && current_raw_.size() < kMaxRawLine) current_raw_ += c;
+      const proto::FeedResult result = reader_.feed(c);
+      if (result == proto::FeedResult::kLine) {
+        BoardLine line = decode(reader_.line(), current_raw_);
+        current_raw_.clear();
+        return line;
+      }
+      if (result == proto::FeedResult::kError && on_damaged_) on_damaged_(current_raw_);
+      if (line_end) current_raw_.clear();
+    }
+    const auto remaining =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    if (remaining <= 0) return std::nullopt;
+    pending_bytes_ = stream_.read(256, static_cast<int>(remaining));
+  }
+}
+
+BoardLine BoardClient::command(const std::string& text) {
+  check_command_text(text);
+  seq_ = static_cast<uint16_t>(seq_ + 1);
+  char buffer[proto::kMaxCommandLine + 1];
+  proto::LineWriter writer(buffer, sizeof buffer);
+  writer.seq(seq_).raw(text.data(), static_cast<uint8_t>(text.size()));
+  const uint8_t length = writer.finish();
+  if (length == 0) throw std::invalid_argument("command '" + text + "' does not fit a protocol line");
+  const std::string line(buffer, length);
+
+  for (int attempt = 0; attempt <= options_.retries; ++attempt) {
+    if (attempt > 0) ++retransmissions_;
+    stream_.write(line);
+    const auto deadline = Clock::now() + std::chrono::milliseconds(options_.reply_timeout_ms);
+    while (std::optional<BoardLine> reply = read_line(deadline)) {
+      if (reply->is_event()) {
+        events_.push_back(std::move(*reply));
+        continue;
+      }
+      if (reply->word == "err" && !reply->seq) break;  // our line arrived damaged: send it again
+      if (reply->seq != seq_) continue;                 // a late answer to an earlier try
+      if (reply->word == "ok") return std::move(*reply);
+      if (reply->word == "err") {
+        const std::string msg = reply->has("msg") ? reply->get("msg") : reply->raw;
+        throw BoardError(reply->has("code") ? static_cast<int>(reply->get_int("code")) : -1, msg, text);
+      }
+    }
+  }
+  throw ProtocolError("no reply from the board to '" + text + "' after " + std::to_string(options_.retries + 1) +
+                      " tries of " + std::to_string(options_.reply_timeout_ms) + " ms");
+}
+
+std::optional<BoardLine> BoardClient::next_event(int timeout_ms) {
+  if (!events_.empty()) {
+    BoardLine event = std::move(events_.front());
+    events_.pop_front();
+    return event;
+  }
+  const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (std::optional<BoardLine> line = read_line(deadline)) {
+    if (line->is_event()) return line;  // replies arriving now belong to no command: stale
+  }
+  return std::nullopt;
+}
+
+BoardLine BoardClient::wait_event(const std::string& word, std::optional<uint16_t> seq, int timeout_ms) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  const auto matches = [&](const BoardLine& e) { return e.word == word && (!seq || e.seq == seq); };
+  for (auto it = events_.begin(); it != events_.end(); ++it) {
+    if (matches(*it)) {
+      BoardLine event = std::move(*it);
+      events_.erase(it);
+      return event;
+    }
+  }
+  while (std::optional<BoardLine> line = read_line(deadline)) {
+    if (!line->is_event()) continue;  // a reply with no command waiting: stale
+    if (matches(*line)) return std::move(*line);
+    if (line->word == "@alarm" && word != "@alarm") {
+      throw BoardError(line->has("code") ? static_cast<int>(line->get_int("code")) : -1, line->raw,
+                       "waiting for " + word);
+    }
+    events_.push_back(std::move(*line));
+  }
+  throw ProtocolError("no " + word + (seq ? " N" + std::to_string(*seq) : "") + " from the board within " +
+                      std::to_string(timeout_ms) + " ms");
+}
+
+void BoardClient::realtime(char byte) { stream_.write(std::string(1, byte)); }
+
+BoardLine BoardClient::wait_for_boot(int timeout_ms) {
+  BoardLine boot = wait_event("@boot", std::nullopt, timeout_ms);
+  events_.clear();  // anything before the banner came from the board's previous life
+  if (boot.get_int("proto") != proto::kProtocolVersion) {
+    throw ProtocolError("the board speaks protocol v" + boot.get("proto") + " but scanhost speaks v" +
+                        std::to_string(proto::kProtocolVersion) +
+                        ": flash the matching firmware with `cmake --build build --target flash` "
+                        "(configure with -DFLASH_PORT=<port>)");
+  }
+  return boot;
+}
+
+}  // namespace board
