@@ -31,9 +31,9 @@ add_library(scanhost_board STATIC src/board/board_line.cpp src/board/board_clien
 target_include_directories(scanhost_board PUBLIC src)
 target_link_libraries(scanhost_board PUBLIC scanhost_serial scanner_protocol)
 
-add_library(scanhost_app STATIC src/app/selfcheck.cpp)
+add_library(scanhost_app STATIC src/app/selfcheck.cpp src/app/ports_command.cpp)
 target_include_directories(scanhost_app PUBLIC src)
-target_link_libraries(scanhost_app PUBLIC scanhost_util scanhost_profile scanner_protocol PkgConfig::LIBSERIALPORT spdlog::spdlog)
+target_link_libraries(scanhost_app PUBLIC scanhost_util scanhost_profile scanhost_serial scanner_protocol CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(scanhost_app PRIVATE
   SCANNER_DATA_DIR="${SCANNER_DATA_DIR}"
   SCANNER_FIRMWARE_HEX="${CMAKE_BINARY_DIR}/firmware-avr/turntable.hex")

@@ -18,3 +18,6 @@ add_executable(host_tests profile_test.cpp serial_port_test.cpp board_client_tes
 target_link_libraries(host_tests PRIVATE scanhost_profile scanhost_board GTest::gtest_main)
 target_compile_definitions(host_tests PRIVATE MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
 gtest_discover_tests(host_tests)
+
+add_test(NAME scanhost_ports COMMAND scanhost ports)
+set_tests_properties(scanhost_ports PROPERTIES PASS_REGULAR_EXPRESSION "PORT +USB ID|no serial ports found")

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "app/ports_command.h"
 #include "app/selfcheck.h"
 
 namespace {
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   });
   add_pending(app, "scan", "Capture evenly spaced images of the object on the turntable", &exit_code);
   add_pending(app, "sim", "Run the virtual turntable and camera behind a pseudo-terminal", &exit_code);
-  add_pending(app, "ports", "List serial ports and mark likely boards", &exit_code);
+  app::add_ports_command(app, &exit_code);
   add_pending(app, "board", "Talk to the board by hand: info, status, home, move, spin, stop, config",
               &exit_code);
   add_pending(app, "reconstruct", "Build the cleaned, coloured point cloud from a scan folder", &exit_code);
