@@ -41,3 +41,12 @@ target_compile_definitions(scanhost_app PRIVATE
 add_executable(scanhost src/app/main.cpp)
 target_link_libraries(scanhost PRIVATE scanhost_app CLI11::CLI11)
 target_compile_definitions(scanhost PRIVATE SCANHOST_VERSION="${PROJECT_VERSION}")
+
+# Every module with its own CMakeLists.txt under src/ (camera, sfm, sim, mvs, cloud, scan, ...)
+# adds its library there; the order does not matter to CMake's target links.
+set(SCANHOST_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+file(GLOB module_lists CONFIGURE_DEPENDS ${SCANHOST_SRC}/*/CMakeLists.txt)
+foreach(list ${module_lists})
+  get_filename_component(module_dir ${list} DIRECTORY)
+  add_subdirectory(${module_dir})
+endforeach()

@@ -15,8 +15,13 @@ target_include_directories(firmware_core_tests PRIVATE firmware)
 target_link_libraries(firmware_core_tests PRIVATE firmware_core GTest::gtest_main)
 gtest_discover_tests(firmware_core_tests)
 
-add_subdirectory(host)
-add_subdirectory(fuzz)
+# Every other test area (host, fuzz, simavr, sim, scan, sfm, dense, mechanics, ...) keeps its
+# own CMakeLists.txt in its folder.
+file(GLOB area_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(list ${area_lists})
+  get_filename_component(area_dir ${list} DIRECTORY)
+  add_subdirectory(${area_dir})
+endforeach()
 
 if(SCANNER_HAVE_FIRMWARE)
   # The cross-built image exists and fits the chip (the build already fails when it does not;

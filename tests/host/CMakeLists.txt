@@ -14,8 +14,8 @@ set_tests_properties(scanhost_without_subcommand_fails PROPERTIES WILL_FAIL ON)
 add_test(NAME scanhost_selfcheck COMMAND scanhost selfcheck)
 set_tests_properties(scanhost_selfcheck PROPERTIES PASS_REGULAR_EXPRESSION "ok +colmap +COLMAP 3")
 
-add_executable(host_tests profile_test.cpp serial_port_test.cpp board_client_test.cpp)
-target_link_libraries(host_tests PRIVATE scanhost_profile scanhost_board GTest::gtest_main)
+add_executable(host_tests profile_test.cpp serial_port_test.cpp board_client_test.cpp camera_backends_test.cpp)
+target_link_libraries(host_tests PRIVATE scanhost_profile scanhost_board scanhost_camera GTest::gtest_main)
 target_compile_definitions(host_tests PRIVATE MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
 gtest_discover_tests(host_tests)
 

@@ -1,0 +1,12 @@
+# Cameras: every backend behind camera::Camera (camera/camera.h).
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs videoio)
+pkg_check_modules(LIBGPIOD REQUIRED IMPORTED_TARGET libgpiod)
+pkg_check_modules(LIBGPHOTO2 REQUIRED IMPORTED_TARGET libgphoto2)
+add_library(scanhost_camera STATIC
+  folder_camera.cpp
+  gpio_shutter_camera.cpp
+  opencv_camera.cpp
+  tethered_camera.cpp)
+target_include_directories(scanhost_camera PUBLIC ${SCANHOST_SRC})
+target_link_libraries(scanhost_camera PUBLIC opencv_core opencv_imgcodecs opencv_videoio
+                      PkgConfig::LIBGPIOD PkgConfig::LIBGPHOTO2)
