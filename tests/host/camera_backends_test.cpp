@@ -103,9 +103,9 @@ class FakeShutterLine : public camera::OutputLine {
         writer_ = std::thread([folder = folder_] {
           std::this_thread::sleep_for(std::chrono::milliseconds(20));
           std::ofstream out(folder / "IMG_0001.JPG", std::ios::binary);
-          out << "first half " << std::flush;
+          out << "\xFF\xD8 first half " << std::flush;
           std::this_thread::sleep_for(std::chrono::milliseconds(150));
-          out << "second half";
+          out << "second half\xFF\xD9";
         });
       }
     }
@@ -132,10 +132,11 @@ TEST(GpioShutterCamera, PulsesTheLineAndWaitsForTheWholeNewFile) {
   FakeShutterLine* probe = line.get();
   camera::ShutterOptions options;
   options.pulse_ms = 40;
-  options.poll_ms = 60;
+  options.poll_ms = 20;
+  options.stable_ms = 60;  // shorter than the writer's pause: only the EOI check waits it out
   camera::GpioShutterCamera cam(std::move(line), dir, options);
   const camera::Frame frame = cam.capture();
-  EXPECT_EQ(std::string(frame.encoded.begin(), frame.encoded.end()), "first half second half");
+  EXPECT_EQ(std::string(frame.encoded.begin(), frame.encoded.end()), "\xFF\xD8 first half second half\xFF\xD9");
   EXPECT_EQ(probe->pulses, 1);
   EXPECT_GE(probe->pulse_ms, 40);
   EXPECT_FALSE(probe->active());

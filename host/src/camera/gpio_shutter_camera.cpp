@@ -2,6 +2,7 @@
 
 #include <gpiod.h>
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -58,6 +59,17 @@ struct ReleaseOnExit {
   }
 };
 
+bool is_jpeg_name(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".jpg" || ext == ".jpeg";
+}
+
+// A whole JPEG ends with the end-of-image marker FF D9.
+bool ends_with_jpeg_eoi(const std::vector<uint8_t>& bytes) {
+  return bytes.size() >= 2 && bytes[bytes.size() - 2] == 0xFF && bytes.back() == 0xD9;
+}
+
 }  // namespace
 
 std::unique_ptr<OutputLine> open_gpiod_line(const std::string& chip, unsigned offset, bool active_low) {
@@ -84,25 +96,34 @@ Frame GpioShutterCamera::capture() {
     line_->set(true);
     std::this_thread::sleep_for(std::chrono::milliseconds(options_.pulse_ms));
   }
-  // A new file is complete once its size is non-zero and unchanged over one poll interval.
-  std::map<std::filesystem::path, uintmax_t> last_size;
+  // A camera writing over USB or a network share can pause mid-file, so a new file is complete
+  // once its size has not changed for stable_ms and, for a JPEG, it ends with the EOI marker.
+  struct Seen {
+    uintmax_t size;
+    std::chrono::steady_clock::time_point since;
+  };
+  std::map<std::filesystem::path, Seen> seen;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
   while (std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(options_.poll_ms));
+    const auto now = std::chrono::steady_clock::now();
     for (const std::filesystem::path& path : list_images(pickup_folder_)) {
       if (before.count(path)) continue;
       std::error_code ec;
       const uintmax_t size = std::filesystem::file_size(path, ec);
       if (ec || size == 0) continue;
-      const auto seen = last_size.find(path);
-      if (seen != last_size.end() && seen->second == size) {
-        Frame frame;
-        frame.encoded = read_file(path);
-        frame.extension = path.extension().string();
-        frame.metadata["source_file"] = path.string();
-        return frame;
+      auto it = seen.find(path);
+      if (it == seen.end() || it->second.size != size) {
+        seen[path] = Seen{size, now};
+        continue;
       }
-      last_size[path] = size;
+      if (now - it->second.since < std::chrono::milliseconds(options_.stable_ms)) continue;
+      Frame frame;
+      frame.encoded = read_file(path);
+      if (is_jpeg_name(path) && !ends_with_jpeg_eoi(frame.encoded)) continue;
+      frame.extension = path.extension().string();
+      frame.metadata["source_file"] = path.string();
+      return frame;
     }
   }
   throw CameraError("no new image in " + pickup_folder_.string() + " within " +

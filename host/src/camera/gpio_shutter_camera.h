@@ -26,6 +26,7 @@ struct ShutterOptions {
   int pulse_ms = 100;       // how long the shutter line stays active
   int timeout_ms = 15000;   // from the pulse to a complete new image in the pickup folder
   int poll_ms = 50;
+  int stable_ms = 500;      // a new file's size must hold this long before it is taken
 };
 
 class GpioShutterCamera : public Camera {
