@@ -3,6 +3,7 @@
 #include <chrono>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <thread>
 
 #include "camera/folder_camera.h"
@@ -74,6 +75,24 @@ TEST_F(ImageSequence, OpenCvCameraDropsBufferedFramesBeforeTheOneItReturns) {
   EXPECT_NEAR(brightness(cam.capture()), 80, 2);
   EXPECT_NEAR(brightness(cam.capture()), 200, 2);
   EXPECT_THROW(cam.capture(), camera::CameraError) << "the sequence has run out";
+}
+
+TEST(OpenCvCamera, ReadsAVideoFileFrameByFrame) {
+  const fs::path video = fresh_dir("video") / "turn.avi";
+  {
+    // OpenCV's own MJPEG-in-AVI writer: needs no codec library.
+    cv::VideoWriter writer(video.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10,
+                           cv::Size(64, 48));
+    ASSERT_TRUE(writer.isOpened());
+    for (int i = 0; i < 4; ++i) writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(30 + 60 * i)));
+  }
+  camera::OpenCvCamera cam(video.string());
+  for (int i = 0; i < 4; ++i) {
+    const cv::Mat image = cv::imdecode(cam.capture().encoded, cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(image.empty());
+    EXPECT_NEAR(cv::mean(image)[0], 30 + 60 * i, 4) << "frame " << i;
+  }
+  EXPECT_THROW(cam.capture(), camera::CameraError) << "the video has ended";
 }
 
 TEST(OpenCvCamera, UnopenableSourceIsAClearError) {
