@@ -70,6 +70,10 @@ else()
   set(SCANNER_HAVE_FIRMWARE OFF)
 endif()
 
+# The real .elf in simavr: harness library, turntable-simavr and bench-firmware (needs the
+# FIRMWARE_ELF and SCANNER_HAVE_FIRMWARE set above).
+add_subdirectory(firmware/simavr)
+
 if(SCANNER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,23 @@
+# The real firmware image in simavr: the harness library (issue 4's simulator links it too), the
+# turntable-simavr program (UART0 on a pty) and the bench-firmware benchmark.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SIMAVR IMPORTED_TARGET simavr)
+if(NOT SIMAVR_FOUND)
+  message(WARNING "libsimavr not found: the simavr harness, its tests and bench-firmware are "
+                  "skipped (install simavr libsimavr-dev libelf-dev, or run scripts/install-deps.sh)")
+  set(SCANNER_HAVE_SIMAVR OFF PARENT_SCOPE)
+  return()
+endif()
+set(SCANNER_HAVE_SIMAVR ON PARENT_SCOPE)
+
+add_library(turntable_simavr STATIC
+  simulated_board.cpp
+  pty_bridge.cpp
+  signals.cpp
+  wire_console.cpp)
+target_include_directories(turntable_simavr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(turntable_simavr PUBLIC PkgConfig::SIMAVR scanner_protocol scanhost_board)
+
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(turntable-simavr main.cpp)
+target_link_libraries(turntable-simavr PRIVATE turntable_simavr CLI11::CLI11)
