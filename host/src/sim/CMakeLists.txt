@@ -1,0 +1,22 @@
+# --- Virtual camera and camera server (scanhost_sim_camera) ----------------------------------
+# The scene on the platter, its software renderer, exposures (blur, noise, JPEG), ground truth,
+# and the network camera server of protocol/CAMERA.md.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(TBB CONFIG REQUIRED)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(scanhost_sim_camera STATIC
+  scene.cpp
+  scene_objects.cpp
+  scene_ply.cpp
+  scene_texture.cpp
+  render.cpp
+  render_exposure.cpp
+  ground_truth.cpp)
+target_include_directories(scanhost_sim_camera PUBLIC ${SCANHOST_SRC})
+target_include_directories(scanhost_sim_camera SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_link_libraries(scanhost_sim_camera PUBLIC opencv_core opencv_imgproc opencv_imgcodecs
+                      TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
+                      scanner_protocol)
+# --- end of the virtual camera block ---------------------------------------------------------

@@ -1,0 +1,36 @@
+// Ground truth of the virtual camera: per capture, where the platter truly was and the camera's
+// pose and intrinsics (JSON); once, the objects' mesh in the platter frame (PLY). The formats are
+// documented in README.md ("Virtual camera and the network camera protocol").
+#pragma once
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "sim/render.h"
+#include "sim/render_exposure.h"
+#include "sim/scene.h"
+
+namespace sim {
+
+constexpr int kGroundTruthFormat = 1;
+
+// {"model": "PINHOLE", "width", "height", "fx", "fy", "cx", "cy"} (COLMAP's conventions).
+nlohmann::json intrinsics_json(const PinholeCamera& camera);
+
+// A rigid transform as a 4 × 4 row-major array of rows, and back (throws
+// std::invalid_argument when the JSON is not a 4 × 4 array of numbers).
+nlohmann::json isometry_json(const Eigen::Isometry3d& t);
+Eigen::Isometry3d isometry_from_json(const nlohmann::json& j);
+
+// The ground-truth record of one capture.
+nlohmann::json ground_truth_json(const PinholeCamera& camera, const Exposure& exposure);
+
+// Writes JSON (pretty) to a file; throws std::runtime_error naming it on failure.
+void write_json_file(const nlohmann::json& j, const std::filesystem::path& path);
+
+// Writes the scene's objects, merged, in the platter frame as a binary PLY.
+void write_object_mesh(const Scene& scene, const std::filesystem::path& path);
+
+}  // namespace sim
