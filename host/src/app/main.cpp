@@ -6,6 +6,7 @@
 
 #include "app/ports_command.h"
 #include "app/selfcheck.h"
+#include "sfm/commands.h"
 
 namespace {
 
@@ -35,8 +36,8 @@ int main(int argc, char** argv) {
   app::add_ports_command(app, &exit_code);
   add_pending(app, "board", "Talk to the board by hand: info, status, home, move, spin, stop, config",
               &exit_code);
-  add_pending(app, "reconstruct", "Build the cleaned, coloured point cloud from a scan folder", &exit_code);
-  add_pending(app, "calibrate", "Fit the turntable ring from a successful scan", &exit_code);
+  sfm::add_reconstruct_command(app, &exit_code);
+  sfm::add_calibrate_command(app, &exit_code);
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

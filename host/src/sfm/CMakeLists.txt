@@ -1,0 +1,29 @@
+# Reconstruction, sparse part: scan folder reader, COLMAP-driven structure from motion, metrics.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Eigen3 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+
+add_library(scanhost_scan STATIC ../scan/scan_folder.cpp ../scan/angle_list.cpp)
+target_include_directories(scanhost_scan PUBLIC ${SCANHOST_SRC})
+target_link_libraries(scanhost_scan PUBLIC nlohmann_json::nlohmann_json)
+
+add_library(scanhost_sfm STATIC
+  alignment.cpp colmap_database.cpp colmap_model.cpp
+  colmap_runner.cpp ground_truth.cpp masks.cpp pairs.cpp
+  pipeline.cpp ring_fit.cpp turntable_calibration.cpp)
+target_include_directories(scanhost_sfm PUBLIC ${SCANHOST_SRC} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(scanhost_sfm PUBLIC scanhost_scan scanhost_util Eigen3::Eigen ${OpenCV_LIBS}
+  PRIVATE SQLite::SQLite3)
+
+add_library(scanhost_report STATIC ../report/metrics.cpp)
+target_include_directories(scanhost_report PUBLIC ${SCANHOST_SRC})
+target_link_libraries(scanhost_report PUBLIC scanhost_sfm PRIVATE fmt::fmt)
+
+find_package(CLI11 CONFIG REQUIRED)
+add_library(scanhost_sfm_commands STATIC commands.cpp command_line.cpp)
+target_link_libraries(scanhost_sfm_commands PUBLIC scanhost_sfm scanhost_report CLI11::CLI11
+  PRIVATE fmt::fmt)
+target_link_libraries(scanhost PRIVATE scanhost_sfm_commands)
+

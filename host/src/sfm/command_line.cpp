@@ -1,0 +1,87 @@
+// The command-line options of `scanhost reconstruct` and `scanhost calibrate` (CLI11), declared in
+// sfm/commands.h next to the runs they start.
+#include <CLI/CLI.hpp>
+
+#include <array>
+#include <iostream>
+#include <memory>
+
+#include "sfm/commands.h"
+
+namespace sfm {
+namespace {
+
+// Empty text (option not given) is no path.
+std::optional<std::filesystem::path> optional_path(const std::string& text) {
+  return text.empty() ? std::nullopt : std::optional<std::filesystem::path>(text);
+}
+
+// Text options for the paths; CLI11 fills them before the callback turns them into paths.
+struct PathOptions {
+  std::string out, angles, ground_truth, calibration;
+};
+
+}  // namespace
+
+void add_reconstruct_command(CLI::App& app, int* exit_code) {
+  auto command = std::make_shared<ReconstructCommand>();
+  auto paths = std::make_shared<PathOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "reconstruct",
+      "Build the point cloud from a scan folder (so far: the sparse model and its metrics)");
+  sub->add_option("dir", command->input, "Scan folder, or a plain folder of images")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--out", paths->out,
+                  "Output folder (default <scan>/reconstruction; required for a plain folder)");
+  sub->add_option("--angles", paths->angles,
+                  "Angle list: \"NAME DEG\" lines, or Middlebury's *_ang.txt")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--ground-truth", paths->ground_truth,
+                  "Reference poses (Middlebury *_par.txt) to compare with")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--calibration", paths->calibration,
+                  "Turntable calibration (default "
+                  "~/.config/scanhost/turntable-calibration.json when present)");
+  sub->add_flag("--uncalibrated", command->uncalibrated, "Ignore any turntable calibration");
+  sub->add_flag("!--no-masks", command->masks, "Extract features everywhere, not only on the object");
+  sub->add_option("--neighbours", command->neighbours,
+                  "Match each image with this many on either side")
+      ->check(CLI::Range(1, 1000));
+  sub->add_option("--threads", command->threads, "Threads for COLMAP (-1: all cores)");
+  sub->add_option("--colmap", command->colmap, "COLMAP program");
+  sub->callback([command, paths, exit_code] {
+    command->out = optional_path(paths->out);
+    command->angles = optional_path(paths->angles);
+    command->ground_truth = optional_path(paths->ground_truth);
+    command->calibration = optional_path(paths->calibration);
+    *exit_code = run_reconstruct(*command, std::cout, std::cerr);
+  });
+}
+
+void add_calibrate_command(CLI::App& app, int* exit_code) {
+  auto command = std::make_shared<CalibrateCommand>();
+  auto paths = std::make_shared<PathOptions>();
+  CLI::App* sub = app.add_subcommand("calibrate", "Fit the turntable ring from a successful scan");
+  sub->add_option("dir", command->input,
+                  "Scan folder (or plain folder) reconstructed without calibration")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--out", paths->out, "Where `reconstruct` wrote its output (its --out)");
+  sub->add_option("--angles", paths->angles, "Angle list for a plain folder")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--ground-truth", paths->ground_truth,
+                  "Fit from these reference poses (Middlebury *_par.txt) instead")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--calibration", paths->calibration,
+                  "Where to store it (default ~/.config/scanhost/turntable-calibration.json)");
+  sub->callback([command, paths, exit_code] {
+    command->out = optional_path(paths->out);
+    command->angles = optional_path(paths->angles);
+    command->ground_truth = optional_path(paths->ground_truth);
+    command->calibration = optional_path(paths->calibration);
+    *exit_code = run_calibrate(*command, std::cout, std::cerr);
+  });
+}
+
+}  // namespace sfm

@@ -1,0 +1,237 @@
+#include "sfm/commands.h"
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <map>
+#include <ostream>
+
+#include "report/metrics.h"
+#include "scan/angle_list.h"
+#include "sfm/ground_truth.h"
+#include "sfm/pipeline.h"
+#include "sfm/turntable_calibration.h"
+
+namespace sfm {
+namespace fs = std::filesystem;
+
+namespace {
+
+scan::ScanInput open_with_angles(const fs::path& dir,
+                                 const std::optional<fs::path>& angles_file) {
+  scan::ScanInput input = scan::open_input(dir);
+  if (angles_file) scan::apply_angles(input, scan::read_angle_list(*angles_file));
+  return input;
+}
+
+bool is_inside(const fs::path& path, const fs::path& folder) {
+  const fs::path p = fs::weakly_canonical(path), f = fs::weakly_canonical(folder);
+  auto mismatch = std::mismatch(f.begin(), f.end(), p.begin(), p.end());
+  return mismatch.first == f.end();
+}
+
+// Intrinsics of a COLMAP camera, in the forms a calibration stores.
+scan::CameraIntrinsics intrinsics_of(const Camera& camera) {
+  scan::CameraIntrinsics intrinsics;
+  intrinsics.width = static_cast<int>(camera.width);
+  intrinsics.height = static_cast<int>(camera.height);
+  const std::vector<double>& p = camera.params;
+  switch (camera.model) {
+    case CameraModel::kSimplePinhole:
+      intrinsics.model = "PINHOLE";
+      intrinsics.fx = intrinsics.fy = p[0];
+      intrinsics.cx = p[1];
+      intrinsics.cy = p[2];
+      return intrinsics;
+    case CameraModel::kPinhole:
+      intrinsics.model = "PINHOLE";
+      intrinsics.fx = p[0];
+      intrinsics.fy = p[1];
+      intrinsics.cx = p[2];
+      intrinsics.cy = p[3];
+      return intrinsics;
+    case CameraModel::kSimpleRadial:
+      intrinsics.model = "SIMPLE_RADIAL";
+      intrinsics.fx = intrinsics.fy = p[0];
+      intrinsics.cx = p[1];
+      intrinsics.cy = p[2];
+      intrinsics.k1 = p[3];
+      return intrinsics;
+    default:
+      throw std::runtime_error("camera model " + camera_model_name(camera.model) +
+                               " cannot be stored in a turntable calibration");
+  }
+}
+
+// Component-wise median of the sparse points: a point of the object, robust to stray points.
+Eigen::Vector3d median_point(const Model& model) {
+  Eigen::Vector3d median = Eigen::Vector3d::Zero();
+  if (model.points.empty()) return median;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> values;
+    for (const auto& [id, point] : model.points) values.push_back(point.xyz[k]);
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    median[k] = values[values.size() / 2];
+  }
+  return median;
+}
+
+// A ring whose residual is this share of its radius is not a turntable ring.
+constexpr double kMaxRingResidualRatio = 0.05;
+
+void print_calibration(const TurntableCalibration& cal, const fs::path& path, std::ostream& out) {
+  out << fmt::format("turntable calibration from {} ({} images)\n", cal.source, cal.images);
+  out << fmt::format("  camera {} {}x{} fx {:.2f} fy {:.2f} cx {:.2f} cy {:.2f}", cal.camera.model,
+                     cal.camera.width, cal.camera.height, cal.camera.fx, cal.camera.fy,
+                     cal.camera.cx, cal.camera.cy);
+  if (cal.camera.model == "SIMPLE_RADIAL") out << fmt::format(" k1 {:.5f}", cal.camera.k1);
+  out << fmt::format("\n  ring radius {:.5g}, height {:.5g}, residual {:.3g} ({:.2f} % of radius)\n",
+                     cal.radius, cal.height, cal.ring_rms_residual,
+                     100 * cal.ring_rms_residual / cal.radius);
+  out << fmt::format("  angle error vs commanded {:.3f}° RMS; turning sign {:+d}\n",
+                     cal.rms_angle_error_deg, cal.angle_sign);
+  out << "  stored in " << path.string() << '\n';
+}
+
+TurntableCalibration calibration_from_reference(const scan::ScanInput& input,
+                                                const fs::path& reference_file) {
+  std::map<std::string, ReferenceView> by_name;
+  for (const ReferenceView& view : read_reference_views(reference_file)) by_name[view.name] = view;
+  std::vector<Pose> poses;
+  std::vector<double> angles;
+  std::vector<bool> flips;
+  std::optional<Eigen::Matrix3d> k;
+  for (const scan::Shot& shot : input.shots) {
+    const auto found = by_name.find(fs::path(shot.name).filename().string());
+    if (found == by_name.end() || !shot.commanded_deg) continue;
+    poses.push_back(found->second.pose);
+    angles.push_back(*shot.commanded_deg);
+    flips.push_back(shot.upside_down);
+    if (!k) k = found->second.k;
+  }
+  if (poses.size() < 3) {
+    throw std::runtime_error(reference_file.string() + ": fewer than 3 of its views are images " +
+                             "with known angles in " + input.root.string());
+  }
+  const fs::path first = input.image_dir / input.shots.front().name;
+  const cv::Mat image = cv::imread(first.string(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) throw std::runtime_error(first.string() + ": cannot be decoded as an image");
+  return calibrate_turntable(poses, angles, flips, Eigen::Vector3d::Zero(),
+                             intrinsics_from_k(*k, image.cols, image.rows),
+                             "reference poses " + reference_file.string());
+}
+
+TurntableCalibration calibration_from_model(const scan::ScanInput& input, const fs::path& ws) {
+  const fs::path model_dir = ws / "sparse";
+  if (!has_binary_model(model_dir)) {
+    throw std::runtime_error("no sparse model in " + model_dir.string() +
+                             ": run `scanhost reconstruct` on this input first (uncalibrated)");
+  }
+  const Model model = read_binary_model(model_dir);
+  if (model.cameras.size() != 1) throw std::runtime_error("the model has more than one camera");
+  std::map<std::string, const Image*> by_name;
+  for (const auto& [id, image] : model.images) by_name[image.name] = &image;
+  std::vector<Pose> poses;
+  std::vector<double> angles;
+  std::vector<bool> flips;
+  for (const scan::Shot& shot : input.shots) {
+    const auto found = by_name.find(shot.name);
+    if (found == by_name.end() || !shot.commanded_deg) continue;
+    poses.push_back({found->second->rotation.toRotationMatrix(), found->second->translation});
+    angles.push_back(*shot.commanded_deg);
+    flips.push_back(shot.upside_down);
+  }
+  if (poses.size() < 3) {
+    throw std::runtime_error("fewer than 3 registered images have a commanded angle (give "
+                             "--angles for a plain folder)");
+  }
+  return calibrate_turntable(poses, angles, flips, median_point(model),
+                             intrinsics_of(model.cameras.begin()->second),
+                             "model " + model_dir.string());
+}
+
+}  // namespace
+
+fs::path workspace_for(const fs::path& input, bool is_scan_folder,
+                       const std::optional<fs::path>& out) {
+  if (!out) {
+    if (is_scan_folder) return input / "reconstruction";
+    throw std::runtime_error(input.string() + " is a plain folder of images: give --out DIR " +
+                             "(the input folder is never written to)");
+  }
+  if (!is_scan_folder && is_inside(*out, input)) {
+    throw std::runtime_error("--out " + out->string() + " is inside the image folder " +
+                             input.string() + ": choose a folder outside it");
+  }
+  return *out;
+}
+
+int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err) {
+  try {
+    const scan::ScanInput input = open_with_angles(command.input, command.angles);
+    ReconstructOptions options;
+    options.workspace = workspace_for(command.input, input.is_scan_folder, command.out);
+    options.neighbours = command.neighbours;
+    options.masks = command.masks;
+    options.threads = command.threads;
+    options.colmap = command.colmap;
+    options.progress = [&out](const std::string& line) { out << line << std::endl; };
+    if (!command.uncalibrated) {
+      const fs::path path = command.calibration ? *command.calibration : default_calibration_path();
+      if (command.calibration || fs::exists(path)) {
+        if (!input.has_angles() && !command.calibration) {
+          out << "turntable calibration " << path.string()
+              << " not used: the images have no angles\n";
+        } else {
+          options.calibration = load_calibration(path);
+          out << "using turntable calibration " << path.string() << '\n';
+        }
+      }
+    }
+    std::optional<std::vector<ReferenceView>> reference;
+    if (command.ground_truth) reference = read_reference_views(*command.ground_truth);
+
+    const ReconstructResult result = reconstruct(input, options);
+    const report::Metrics metrics =
+        report::compute_metrics(input, result, reference ? &*reference : nullptr);
+    report::write_metrics_json(metrics, options.workspace / "metrics.json");
+    out << '\n';
+    report::print_table(metrics, out);
+    out << "\nmodel: " << result.model_dir.string()
+        << "\nmetrics: " << (options.workspace / "metrics.json").string() << '\n';
+    return 0;
+  } catch (const std::exception& e) {
+    err << "scanhost reconstruct: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostream& err) {
+  try {
+    const scan::ScanInput input = open_with_angles(command.input, command.angles);
+    if (!input.has_angles()) {
+      throw std::runtime_error("calibration needs each image's commanded angle (give --angles)");
+    }
+    const TurntableCalibration cal =
+        command.ground_truth
+            ? calibration_from_reference(input, *command.ground_truth)
+            : calibration_from_model(input, workspace_for(command.input, input.is_scan_folder,
+                                                          command.out));
+    if (cal.ring_rms_residual > kMaxRingResidualRatio * cal.radius) {
+      throw std::runtime_error(fmt::format(
+          "the camera centres are {:.1f} % of the radius off a ring (limit {:.0f} %): this "
+          "reconstruction is not good enough to calibrate from",
+          100 * cal.ring_rms_residual / cal.radius, 100 * kMaxRingResidualRatio));
+    }
+    const fs::path path = command.calibration ? *command.calibration : default_calibration_path();
+    save_calibration(cal, path);
+    print_calibration(cal, path, out);
+    return 0;
+  } catch (const std::exception& e) {
+    err << "scanhost calibrate: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace sfm

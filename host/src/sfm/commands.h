@@ -1,0 +1,51 @@
+// `scanhost reconstruct` (sparse part) and `scanhost calibrate`: options as the command line gives
+// them, and the runs that print progress, the metrics table and clear errors.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace sfm {
+
+struct ReconstructCommand {
+  std::filesystem::path input;  // scan folder or plain folder of images
+  std::optional<std::filesystem::path> out;  // default <scan>/reconstruction; required for plain
+  std::optional<std::filesystem::path> angles;        // angle list for a plain folder
+  std::optional<std::filesystem::path> ground_truth;  // reference poses (Middlebury *_par.txt)
+  std::optional<std::filesystem::path> calibration;   // default: default_calibration_path()
+  bool uncalibrated = false;  // ignore any turntable calibration
+  bool masks = true;
+  size_t neighbours = 3;
+  int threads = 2;
+  std::string colmap = "colmap";
+};
+
+struct CalibrateCommand {
+  std::filesystem::path input;
+  std::optional<std::filesystem::path> out;  // where `reconstruct` wrote its model
+  std::optional<std::filesystem::path> angles;
+  std::optional<std::filesystem::path> ground_truth;  // fit from these poses, not from a model
+  std::optional<std::filesystem::path> calibration;   // where to store it
+};
+
+// Add `reconstruct` and `calibrate` to the command line; their callbacks set *exit_code.
+void add_reconstruct_command(CLI::App& app, int* exit_code);
+void add_calibrate_command(CLI::App& app, int* exit_code);
+
+// Both return the process exit status: 0 done, 1 failed (the reason on `err`).
+int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err);
+int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostream& err);
+
+// The workspace of an input: --out when given, else <scan>/reconstruction for a scan folder.
+// Throws for a plain folder without --out, or an --out inside a plain folder of images (the
+// input folder is never written to).
+std::filesystem::path workspace_for(const std::filesystem::path& input, bool is_scan_folder,
+                                    const std::optional<std::filesystem::path>& out);
+
+}  // namespace sfm

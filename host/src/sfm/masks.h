@@ -1,0 +1,44 @@
+// Object masks for feature extraction. On a turntable the background stands still while the
+// object turns, so a pixel belongs to the background when it looks the same as in the empty-platter
+// photo, or, without one, as the per-pixel median over the whole scan. COLMAP ignores features
+// where its mask (<image name>.png) is 0.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sfm {
+
+struct MaskOptions {
+  int working_side = 1024;     // masks are computed at this longest side, then scaled up
+  int threshold = 30;          // grey-level difference (largest over the channels) that is object
+  double close_fraction = 0.03;  // closing kernel, fraction of the image diagonal
+  double grow_fraction = 0.01;   // final dilation, so features on the silhouette are kept
+  double min_kept_fraction = 0.005;  // a mask keeping less than this is not trusted
+};
+
+// Per-pixel, per-channel median of images of one size and type (8-bit). Throws on a mismatch.
+cv::Mat temporal_median(const std::vector<cv::Mat>& images);
+
+// 255 where `image` differs from `background` (the object), 0 elsewhere; cleaned up: small specks
+// removed, parts joined, holes filled, grown a little. Same size as the inputs.
+cv::Mat object_mask(const cv::Mat& image, const cv::Mat& background, const MaskOptions& options);
+
+struct MaskSummary {
+  std::string background_source;    // "background photo <path>" or "temporal median of N images"
+  double mean_kept_fraction = 0;    // share of the image that the masks keep, averaged
+  std::vector<std::string> untrusted;  // images whose mask kept almost nothing: written all-keep
+};
+
+// Writes <mask_dir>/<name>.png for each image name (relative to image_dir). Throws
+// std::runtime_error naming an image that cannot be decoded or differs in size.
+MaskSummary write_masks(const std::filesystem::path& image_dir,
+                        const std::vector<std::string>& names,
+                        const std::optional<std::filesystem::path>& background,
+                        const std::filesystem::path& mask_dir, const MaskOptions& options);
+
+}  // namespace sfm

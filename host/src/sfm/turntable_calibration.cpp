@@ -1,0 +1,166 @@
+#include "sfm/turntable_calibration.h"
+
+#include <Eigen/SVD>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "sfm/ring_fit.h"
+
+namespace sfm {
+namespace {
+
+using nlohmann::json;
+
+Eigen::Matrix3d rotation_about_z(double degrees) {
+  return Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// 180° about the optical axis: the image turned upside down.
+Eigen::Matrix3d roll(bool upside_down) {
+  return upside_down ? Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix()
+                     : Eigen::Matrix3d::Identity();
+}
+
+// The rotation nearest (Frobenius) to the mean of rotations.
+Eigen::Matrix3d mean_rotation(const std::vector<Eigen::Matrix3d>& rotations) {
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  for (const Eigen::Matrix3d& r : rotations) sum += r;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
+  fix(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
+  return svd.matrixU() * fix * svd.matrixV().transpose();
+}
+
+}  // namespace
+
+Pose TurntableCalibration::pose_at(double commanded_deg, bool upside_down) const {
+  const Eigen::Matrix3d turn = rotation_about_z(angle_sign * commanded_deg);
+  return Pose::from_center(roll(upside_down) * rotation_at_zero * turn.transpose(),
+                           turn * Eigen::Vector3d(radius, 0, height));
+}
+
+TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
+                                         const std::vector<double>& commanded_deg,
+                                         const std::vector<bool>& upside_down,
+                                         const Eigen::Vector3d& object_center,
+                                         const scan::CameraIntrinsics& camera,
+                                         const std::string& source) {
+  if (poses.size() != commanded_deg.size() || poses.size() != upside_down.size()) {
+    throw std::invalid_argument("calibration needs one angle and one flag per pose");
+  }
+  std::vector<Eigen::Vector3d> centers;
+  for (const Pose& p : poses) centers.push_back(p.center());
+  const RingFit ring = fit_ring(centers, commanded_deg);
+
+  TurntableCalibration cal;
+  cal.camera = camera;
+  cal.source = source;
+  cal.images = static_cast<int>(poses.size());
+  cal.radius = ring.radius;
+  cal.ring_rms_residual = ring.rms_residual;
+  cal.rms_angle_error_deg = ring.rms_angle_error_deg;
+  // Put z on the camera's side of the object; angles about a flipped axis change sign.
+  const bool flip = (ring.center - object_center).dot(ring.axis) < 0;
+  const Eigen::Vector3d z = flip ? -ring.axis : ring.axis;
+  cal.angle_sign = flip ? -ring.angle_sign : ring.angle_sign;
+  const Eigen::Vector3d x = ring.reference;
+  Eigen::Matrix3d to_turntable;
+  to_turntable.row(0) = x;
+  to_turntable.row(1) = z.cross(x);
+  to_turntable.row(2) = z;
+  const Eigen::Vector3d origin = ring.center + (object_center - ring.center).dot(z) * z;
+  cal.height = (ring.center - origin).dot(z);
+
+  std::vector<Eigen::Matrix3d> at_zero;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Matrix3d in_turntable = poses[i].rotation * to_turntable.transpose();
+    at_zero.push_back(roll(upside_down[i]) * in_turntable *
+                      rotation_about_z(cal.angle_sign * commanded_deg[i]));
+  }
+  cal.rotation_at_zero = mean_rotation(at_zero);
+  return cal;
+}
+
+std::filesystem::path default_calibration_path() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  std::filesystem::path base;
+  if (xdg && *xdg) {
+    base = xdg;
+  } else if (home && *home) {
+    base = std::filesystem::path(home) / ".config";
+  } else {
+    throw std::runtime_error("neither XDG_CONFIG_HOME nor HOME is set: give --calibration FILE");
+  }
+  return base / "scanhost" / "turntable-calibration.json";
+}
+
+void save_calibration(const TurntableCalibration& cal, const std::filesystem::path& path) {
+  json rotation = json::array();
+  for (int r = 0; r < 3; ++r) {
+    rotation.push_back({cal.rotation_at_zero(r, 0), cal.rotation_at_zero(r, 1),
+                        cal.rotation_at_zero(r, 2)});
+  }
+  const json doc = {
+      {"format", 1},
+      {"what", "scanhost turntable calibration"},
+      {"source", cal.source},
+      {"images", cal.images},
+      {"camera", cal.camera},
+      {"ring",
+       {{"radius", cal.radius},
+        {"height", cal.height},
+        {"angle_sign", cal.angle_sign},
+        {"rms_residual", cal.ring_rms_residual},
+        {"rms_angle_error_deg", cal.rms_angle_error_deg}}},
+      {"rotation_at_zero", rotation},
+  };
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary);
+    out << doc.dump(2) << '\n';
+    if (!out.flush()) throw std::runtime_error(temporary.string() + ": cannot be written");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+TurntableCalibration load_calibration(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  try {
+    std::ostringstream text;
+    text << in.rdbuf();
+    const json doc = json::parse(text.str());
+    if (doc.at("format").get<int>() != 1) throw std::runtime_error("unsupported format");
+    TurntableCalibration cal;
+    cal.source = doc.value("source", "");
+    cal.images = doc.value("images", 0);
+    cal.camera = doc.at("camera").get<scan::CameraIntrinsics>();
+    const json& ring = doc.at("ring");
+    cal.radius = ring.at("radius").get<double>();
+    cal.height = ring.at("height").get<double>();
+    cal.angle_sign = ring.at("angle_sign").get<int>();
+    cal.ring_rms_residual = ring.value("rms_residual", 0.0);
+    cal.rms_angle_error_deg = ring.value("rms_angle_error_deg", 0.0);
+    const json& rotation = doc.at("rotation_at_zero");
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) cal.rotation_at_zero(r, c) = rotation.at(r).at(c).get<double>();
+    }
+    const Eigen::Matrix3d& rot = cal.rotation_at_zero;
+    if (!(cal.radius > 0) || (cal.angle_sign != 1 && cal.angle_sign != -1) ||
+        (rot * rot.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
+        rot.determinant() < 0) {
+      throw std::runtime_error("radius, angle_sign or rotation_at_zero out of range");
+    }
+    return cal;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": not a valid turntable calibration: " + e.what());
+  }
+}
+
+}  // namespace sfm

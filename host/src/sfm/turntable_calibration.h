@@ -1,0 +1,56 @@
+// The turntable calibration: where the camera sits relative to the rotation axis, and its
+// intrinsics. Fitted once from a good scan (or reference poses), stored as JSON, and used to pose
+// later scans from their commanded angles.
+//
+// Turntable frame: z along the rotation axis, on the camera's side (height >= 0); x towards the
+// camera at commanded angle 0; origin on the axis, level with the object's centre. Lengths are in
+// the units of what it was fitted from (arbitrary for a structure-from-motion model).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scan/scan_folder.h"
+#include "sfm/pose.h"
+
+namespace sfm {
+
+struct TurntableCalibration {
+  scan::CameraIntrinsics camera;
+  double radius = 0;  // camera centre's distance from the axis
+  double height = 0;  // camera centre above the origin, along z
+  int angle_sign = 1;  // the camera's angle about z is angle_sign * commanded angle
+  Eigen::Matrix3d rotation_at_zero = Eigen::Matrix3d::Identity();  // world to camera, angle 0
+  double ring_rms_residual = 0;    // of the centres it was fitted from, from the ring
+  double rms_angle_error_deg = 0;  // of those centres, against their commanded angles
+  int images = 0;                  // how many posed shots it was fitted from
+  std::string source;              // what it was fitted from
+
+  // The camera's pose in the turntable frame at a commanded angle; upside_down turns the camera
+  // 180° about its optical axis.
+  Pose pose_at(double commanded_deg, bool upside_down = false) const;
+};
+
+// Fits the calibration from >= 3 posed shots (poses world to camera, one commanded angle and one
+// upside-down flag per pose). `object_center` is any point of the object near the axis (the
+// median of the sparse points; the world origin for reference poses). Throws
+// std::invalid_argument when the poses do not make a ring.
+TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
+                                         const std::vector<double>& commanded_deg,
+                                         const std::vector<bool>& upside_down,
+                                         const Eigen::Vector3d& object_center,
+                                         const scan::CameraIntrinsics& camera,
+                                         const std::string& source);
+
+// $XDG_CONFIG_HOME/scanhost/turntable-calibration.json (XDG_CONFIG_HOME defaults to ~/.config).
+// Throws std::runtime_error when neither XDG_CONFIG_HOME nor HOME is set.
+std::filesystem::path default_calibration_path();
+
+// Writes atomically (temporary file, then rename), creating the folder. Throws on failure.
+void save_calibration(const TurntableCalibration& calibration, const std::filesystem::path& path);
+
+// Reads and validates; throws std::runtime_error naming the file and the problem.
+TurntableCalibration load_calibration(const std::filesystem::path& path);
+
+}  // namespace sfm
