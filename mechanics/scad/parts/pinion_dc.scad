@@ -1,0 +1,7 @@
+// The pinion on the DC gear motor's 6 mm D shaft (same teeth as the stepper's, shorter hub).
+include <../params.scad>
+use <../common.scad>
+use <../lib/pinion.scad>
+
+pinion(dc_pinion_hub_h, dc_shaft_d, dc_shaft_flat);
+echo(str("machine: pinion_dc teeth=", gear_motor_teeth, " module=", gear_module));
