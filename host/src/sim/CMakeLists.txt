@@ -6,6 +6,8 @@ find_package(TBB CONFIG REQUIRED)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 add_library(scanhost_sim_camera STATIC
   scene.cpp
   scene_objects.cpp
@@ -13,10 +15,32 @@ add_library(scanhost_sim_camera STATIC
   scene_texture.cpp
   render.cpp
   render_exposure.cpp
-  ground_truth.cpp)
+  render_camera.cpp
+  ground_truth.cpp
+  camera_server.cpp)
 target_include_directories(scanhost_sim_camera PUBLIC ${SCANHOST_SRC})
 target_include_directories(scanhost_sim_camera SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(scanhost_sim_camera PUBLIC opencv_core opencv_imgproc opencv_imgcodecs
                       TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
-                      scanner_protocol)
+                      scanhost_camera scanhost_profile OpenSSL::Crypto ZLIB::ZLIB)
 # --- end of the virtual camera block ---------------------------------------------------------
+
+# --- Simulated turntable (scanhost_sim) --------------------------------------------------------
+# Platter physics, the host-built firmware core on a simulated HAL (or the real .elf in simavr),
+# the pty, fault injection and `scanhost sim`.
+add_library(scanhost_sim STATIC
+  platter.cpp
+  platter_history.cpp
+  serial_faults.cpp
+  sim_hal.cpp
+  simulator.cpp
+  simulator_avr.cpp
+  simulator_pty.cpp
+  sim_command.cpp)
+target_include_directories(scanhost_sim PUBLIC ${SCANHOST_SRC})
+target_link_libraries(scanhost_sim PUBLIC scanhost_profile scanhost_sim_camera firmware_core
+                      CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:turntable_simavr>)
+target_compile_definitions(scanhost_sim PRIVATE
+  $<$<TARGET_EXISTS:turntable_simavr>:SCANNER_HAVE_SIMAVR>
+  SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}")
+# --- end of the simulated turntable block -------------------------------------------------------

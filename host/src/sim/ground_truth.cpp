@@ -1,5 +1,9 @@
 #include "sim/ground_truth.h"
 
+#include <openssl/evp.h>
+
+#include <opencv2/imgcodecs.hpp>
+
 #include <fstream>
 #include <stdexcept>
 
@@ -41,6 +45,8 @@ nlohmann::json ground_truth_json(const PinholeCamera& camera, const Exposure& e)
   const Eigen::Isometry3d cam_from_platter = camera_from_platter(camera, e.angle_mid_deg);
   const Eigen::Quaterniond q(cam_from_platter.linear());
   const Eigen::Vector3d t = cam_from_platter.translation();
+  const Eigen::Matrix3d r = cam_from_platter.linear();
+  const Eigen::Vector3d centre = -r.transpose() * t;  // the camera centre in the platter frame
   return {
       {"format", kGroundTruthFormat},
       {"units", "mm, degrees, seconds"},
@@ -55,6 +61,9 @@ nlohmann::json ground_truth_json(const PinholeCamera& camera, const Exposure& e)
       {"world_from_camera", isometry_json(camera.world_from_camera)},
       {"camera_from_platter", isometry_json(cam_from_platter)},
       {"colmap_pose", {{"qvec", {q.w(), q.x(), q.y(), q.z()}}, {"tvec", {t.x(), t.y(), t.z()}}}},
+      {"R", {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
+      {"t", {t.x(), t.y(), t.z()}},
+      {"centre_platter", {centre.x(), centre.y(), centre.z()}},
   };
 }
 
@@ -67,6 +76,63 @@ void write_json_file(const nlohmann::json& j, const std::filesystem::path& path)
 
 void write_object_mesh(const Scene& scene, const std::filesystem::path& path) {
   write_ply_mesh(scene.object_mesh(), path);
+}
+
+std::string encode_mask_base64(const cv::Mat& mask) {
+  std::vector<uint8_t> png;
+  if (!cv::imencode(".png", mask, png)) throw std::runtime_error("PNG encoding of a mask failed");
+  std::string text(4 * ((png.size() + 2) / 3) + 1, '\0');
+  const int n = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(text.data()), png.data(),
+                                static_cast<int>(png.size()));
+  text.resize(static_cast<size_t>(n));
+  return text;
+}
+
+cv::Mat decode_mask_base64(const std::string& text) {
+  if (text.empty() || text.size() % 4 != 0) throw std::invalid_argument("mask: not base64");
+  std::vector<uint8_t> png(text.size() / 4 * 3);
+  const int n = EVP_DecodeBlock(png.data(), reinterpret_cast<const unsigned char*>(text.data()),
+                                static_cast<int>(text.size()));
+  if (n < 0) throw std::invalid_argument("mask: not base64");
+  // EVP_DecodeBlock counts the padding as data bytes; PNG decoding ignores the extra zeros.
+  png.resize(static_cast<size_t>(n));
+  cv::Mat mask = cv::imdecode(png, cv::IMREAD_GRAYSCALE);
+  if (mask.empty()) throw std::invalid_argument("mask: not a PNG image");
+  return mask;
+}
+
+void store_ground_truth(const std::filesystem::path& dir, const std::string& stem,
+                        const std::map<std::string, std::string>& metadata) {
+  const auto record = metadata.find("groundtruth");
+  const auto mask = metadata.find("mask_png_base64");
+  if (record == metadata.end() || mask == metadata.end()) {
+    throw std::runtime_error("capture " + stem + ": the camera sent no ground truth");
+  }
+  const nlohmann::json j = nlohmann::json::parse(record->second, nullptr, false);
+  if (!j.is_object() || j.value("format", 0) != kGroundTruthFormat) {
+    throw std::runtime_error("capture " + stem + ": unreadable ground truth record");
+  }
+  cv::Mat m;
+  try {
+    m = decode_mask_base64(mask->second);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("capture " + stem + ": " + e.what());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "cameras", ec);
+  std::filesystem::create_directories(dir / "masks", ec);
+  write_json_file(j, dir / "cameras" / (stem + ".json"));
+  const std::filesystem::path png = dir / "masks" / (stem + ".png");
+  if (!cv::imwrite(png.string(), m)) throw std::runtime_error("cannot write " + png.string());
+}
+
+nlohmann::json read_ground_truth(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!in.is_open() || !j.is_object() || j.value("format", 0) != kGroundTruthFormat) {
+    throw std::runtime_error(path.string() + ": not a ground-truth record (format 1)");
+  }
+  return j;
 }
 
 }  // namespace sim

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "sim/render.h"
 #include "sim/render_exposure.h"
@@ -32,5 +34,21 @@ void write_json_file(const nlohmann::json& j, const std::filesystem::path& path)
 
 // Writes the scene's objects, merged, in the platter frame as a binary PLY.
 void write_object_mesh(const Scene& scene, const std::filesystem::path& path);
+
+// An 8-bit mask as PNG bytes in base64 (how a capture reply carries it), and back; decoding
+// throws std::invalid_argument when the text is not base64 of a PNG.
+std::string encode_mask_base64(const cv::Mat& mask);
+cv::Mat decode_mask_base64(const std::string& text);
+
+// Writes one capture's ground truth from the metadata of its frame (camera::Frame::metadata
+// of a virtual camera capture) into a scan's groundtruth/ folder: cameras/<stem>.json and
+// masks/<stem>.png. Throws std::runtime_error when the metadata holds no ground truth (not a
+// virtual camera) or a file cannot be written.
+void store_ground_truth(const std::filesystem::path& groundtruth_dir, const std::string& stem,
+                        const std::map<std::string, std::string>& metadata);
+
+// The ground-truth record of a capture read back from cameras/<stem>.json. Throws
+// std::runtime_error naming the file.
+nlohmann::json read_ground_truth(const std::filesystem::path& path);
 
 }  // namespace sim

@@ -49,6 +49,14 @@ Eigen::Isometry3d camera_from_platter(const PinholeCamera& camera, double angle_
   return camera.world_from_camera.inverse() * world_from_platter(angle_deg);
 }
 
+bool project_platter_point(const PinholeCamera& camera, double angle_deg,
+                           const Eigen::Vector3d& p_platter, Eigen::Vector2d* pixel) {
+  const Eigen::Vector3d p = camera_from_platter(camera, angle_deg) * p_platter;
+  if (p.z() <= 0) return false;
+  *pixel = camera.project(p);
+  return true;
+}
+
 namespace {
 
 constexpr float kNearMm = 5;

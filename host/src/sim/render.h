@@ -36,6 +36,11 @@ Eigen::Isometry3d world_from_platter(double angle_deg);
 // Platter frame to camera frame: the image pose that SfM would find with the platter as world.
 Eigen::Isometry3d camera_from_platter(const PinholeCamera& camera, double angle_deg);
 
+// Where a point fixed to the platter (platter frame, mm) appears with the platter at angle_deg;
+// false when it lies behind the camera.
+bool project_platter_point(const PinholeCamera& camera, double angle_deg,
+                           const Eigen::Vector3d& p_platter, Eigen::Vector2d* pixel);
+
 struct RenderImage {
   cv::Mat colour;  // CV_32FC3, BGR in 0..255, before noise and quantisation
   cv::Mat labels;  // CV_8UC1, the Part each pixel shows

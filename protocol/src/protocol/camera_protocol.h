@@ -14,7 +14,7 @@ constexpr uint16_t kDefaultPort = 47800;   // TCP port when none is configured
 constexpr const char* kDefaultBind = "127.0.0.1";  // servers bind to loopback unless told
 
 constexpr size_t kMaxRequestBytes = 4096;     // one request line, newline included
-constexpr size_t kMaxHeaderBytes = 16384;     // one reply header line, newline included
+constexpr size_t kMaxHeaderBytes = 262144;    // one reply header line (metadata may carry a mask)
 constexpr size_t kImageBytesCeiling = 64u << 20;   // no image may ever be larger (64 MiB)
 constexpr size_t kDefaultMaxImageBytes = 32u << 20;  // what either end accepts by default
 
