@@ -37,6 +37,7 @@ endif()
 add_subdirectory(protocol)
 add_subdirectory(host)       # also generates machine_defaults.h from the machine profile
 add_subdirectory(firmware)   # host build of the board-independent firmware core
+add_subdirectory(mechanics)  # machine.scad from the profile; the mechanics-stl target
 add_dependencies(firmware_core machine-defaults)
 
 # The real firmware: a separate CMake project configured with the avr-gcc toolchain.

@@ -6,7 +6,8 @@ assert(!is_undef(machine_gear_platter_teeth),
        "machine.scad is missing: build the mechanics-scad target and put build/mechanics/generated on OPENSCADPATH");
 
 // --- printer and tolerances ---------------------------------------------------------------------
-bed_size = 220;             // the smallest print bed every part must fit (square)
+bed_size = 220;             // the smallest print bed every part must fit (square), e.g. Ender 3: 220 x 220
+bed_height = 200;           // and its build height
 clearance = 0.3;            // added to holes and sockets for a sliding fit
 press_fit = 0.1;            // added to bearing seats
 layer = 0.2;                // sacrificial bridge layer over holes printed from the bed
