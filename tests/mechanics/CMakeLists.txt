@@ -21,7 +21,7 @@ target_compile_definitions(mechanics_tests PRIVATE
   BOM_CSV="${mechanics_dir}/bom/bom.csv"
   SCAD_PARTS_DIR="${mechanics_dir}/scad/parts"
   PARAMS_SCAD="${mechanics_dir}/scad/params.scad")
-gtest_discover_tests(mechanics_tests TEST_PREFIX "mechanics.")
+gtest_discover_tests(mechanics_tests TEST_PREFIX "mechanics." PROPERTIES LABELS mechanics)
 
 # The build volume every part must fit, from params.scad (the one place it is named).
 file(STRINGS ${mechanics_dir}/scad/params.scad bed_lines REGEX "^bed_(size|height) *= *[0-9]+;")
