@@ -1,0 +1,23 @@
+# The real turntable.elf in the simavr harness (firmware/simavr): protocol, motion, alarms,
+# watchdog and the pty path. The decoding of the pins is tested on its own, without firmware.
+if(NOT SCANNER_HAVE_SIMAVR)
+  # Shown as skipped (not passed) in the CTest summary, with the reason in the log.
+  add_test(NAME simavr_tests_skipped
+    COMMAND ${CMAKE_COMMAND} -E echo "SKIP: libsimavr (simavr, libsimavr-dev, libelf-dev) not found")
+  set_tests_properties(simavr_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+  return()
+endif()
+
+add_executable(simavr_tests
+  board_fixture.cpp
+  signals_test.cpp
+  protocol_test.cpp
+  motion_test.cpp
+  safety_test.cpp
+  pty_test.cpp)
+target_link_libraries(simavr_tests PRIVATE turntable_simavr scanhost_board scanhost_serial GTest::gtest_main)
+if(SCANNER_HAVE_FIRMWARE)
+  # The .elf of this tree, built by the firmware-avr target before the tests run.
+  target_compile_definitions(simavr_tests PRIVATE SCANNER_FIRMWARE_ELF="${FIRMWARE_ELF}")
+endif()
+gtest_discover_tests(simavr_tests TEST_PREFIX "simavr." PROPERTIES TIMEOUT 60)
