@@ -4,7 +4,9 @@
 #include <iostream>
 #include <string>
 
+#include "app/board_command.h"
 #include "app/ports_command.h"
+#include "app/scan_command.h"
 #include "app/selfcheck.h"
 #include "sfm/commands.h"
 
@@ -31,11 +33,10 @@ int main(int argc, char** argv) {
   app.add_subcommand("selfcheck", "Report which parts and external tools are present")->callback([&] {
     exit_code = app::print_selfcheck(app::run_selfcheck(), std::cout);
   });
-  add_pending(app, "scan", "Capture evenly spaced images of the object on the turntable", &exit_code);
+  app::add_scan_command(app, &exit_code);
   add_pending(app, "sim", "Run the virtual turntable and camera behind a pseudo-terminal", &exit_code);
   app::add_ports_command(app, &exit_code);
-  add_pending(app, "board", "Talk to the board by hand: info, status, home, move, spin, stop, config",
-              &exit_code);
+  app::add_board_command(app, &exit_code);
   sfm::add_reconstruct_command(app, &exit_code);
   sfm::add_calibrate_command(app, &exit_code);
 

@@ -1,0 +1,273 @@
+#include "app/scan_command.h"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <ctime>
+#include <iostream>
+
+#include "capture/camera_factory.h"
+#include "capture/port_choice.h"
+#include "capture/progress.h"
+#include "capture/scan_loop.h"
+#include "capture/scan_writer.h"
+#include "profile/machine_profile.h"
+#include "sfm/commands.h"
+
+namespace app {
+namespace {
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop = true; }
+
+// SIGINT and SIGTERM set g_stop while a scan runs; the previous handlers come back after it.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop = false;
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+template <typename T>
+void override_with(const std::optional<T>& flag, T* value) {
+  if (flag) *value = *flag;
+}
+
+nlohmann::json profile_json(const profile::MachineProfile& p, const fs::path& path) {
+  return {{"file", path.string()},
+          {"motor", p.motor_type == profile::MotorType::kStepper ? "stepper" : "dc"},
+          {"steps_per_platter_rev", p.steps_per_platter_rev()},
+          {"max_speed", p.max_speed},
+          {"acceleration", p.acceleration},
+          {"settle_ms", p.settle_ms},
+          {"camera_distance_mm", p.camera_distance_mm},
+          {"camera_height_mm", p.camera_height_mm},
+          {"max_object_diameter_mm", p.max_object_diameter_mm},
+          {"max_object_height_mm", p.max_object_height_mm}};
+}
+
+fs::path dated_folder() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char name[40];
+  std::strftime(name, sizeof name, "scan-%Y%m%d-%H%M%S", &local);
+  return name;
+}
+
+// The scan log in the folder (everything) and the terminal (warnings and worse).
+void start_log(const fs::path& dir) {
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "scan.log").string());
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  console->set_level(spdlog::level::warn);
+  auto logger = std::make_shared<spdlog::logger>("scan", spdlog::sinks_init_list{file, console});
+  logger->set_level(spdlog::level::debug);
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+}
+
+// Until the scan folder exists: warnings and worse on the terminal. Also restores that after a scan.
+void console_log() {
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto logger = std::make_shared<spdlog::logger>("scanhost", console);
+  logger->set_level(spdlog::level::warn);
+  spdlog::set_default_logger(logger);
+}
+
+struct ConsoleLogAfter {
+  ~ConsoleLogAfter() { console_log(); }
+};
+
+void print_summary(const capture::ScanSummary& s, const capture::ScanFolder& folder,
+                   const capture::Turntable& turntable, std::ostream& out) {
+  out << (s.complete ? "scan complete: " : s.interrupted ? "scan interrupted: " : "scan stopped: ")
+      << folder.next_index() << "/" << folder.manifest().images << " shots in " << folder.dir().string()
+      << "\n  this run: " << s.taken << " shots, " << s.reshoots << " re-shoots, " << s.seconds
+      << " s; largest angle error " << s.max_angle_error_deg << "°\n  board: "
+      << turntable.retransmissions() << " retransmissions, " << turntable.reconnects()
+      << " reconnects, " << turntable.firmware_resets() << " firmware resets\n";
+  if (!s.complete) out << "  continue with: scanhost scan --resume " << folder.dir().string() << "\n";
+}
+
+}  // namespace
+
+config::ScanConfig resolve_config(const ScanRequest& r) {
+  config::ScanConfig c;
+  c.profile = SCANNER_DEFAULT_PROFILE;
+  if (!r.config_file.empty()) config::load_scan_config(r.config_file, &c);
+  if (r.profile) c.profile = *r.profile;
+  override_with(r.port, &c.port);
+  override_with(r.mode, &c.mode);
+  override_with(r.images, &c.images);
+  override_with(r.baud, &c.baud);
+  override_with(r.start_deg, &c.start_deg);
+  override_with(r.settle_ms, &c.motion.settle_ms);
+  override_with(r.spin_rpm, &c.motion.spin_rpm);
+  override_with(r.reshoots, &c.shots.reshoots);
+  override_with(r.camera, &c.camera.backend);
+  override_with(r.camera_address, &c.camera.address);
+  override_with(r.camera_source, &c.camera.source);
+  override_with(r.camera_folder, &c.camera.folder);
+  override_with(r.gpio_chip, &c.camera.gpio_chip);
+  override_with(r.gpio_line, &c.camera.gpio_line);
+  override_with(r.pulse_ms, &c.camera.pulse_ms);
+  override_with(r.camera_timeout_ms, &c.camera.timeout_ms);
+  if (r.direction) c.direction = config::parse_direction(*r.direction, "--direction");
+  if (r.home) c.motion.home = true;
+  if (r.active_low) c.camera.active_low = true;
+  if (r.keep_on_card) c.camera.keep_on_card = true;
+  if (r.no_reconstruct) c.reconstruct = false;
+  config::validate(c);
+  return c;
+}
+
+int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std::ostream& err) {
+  config::ScanConfig c;
+  profile::MachineProfile machine;
+  try {
+    c = resolve_config(request);
+    machine = profile::load_profile(c.profile);
+  } catch (const std::exception& e) {
+    err << "scanhost scan: " << e.what() << "\n";
+    return 2;
+  }
+  if (request.sim) {
+    err << "scanhost scan: --sim needs the built-in simulator (host/src/sim), which is not in "
+           "this build yet; give --port for a real board\n";
+    return 2;
+  }
+  StopSignals signals;
+  console_log();
+  const ConsoleLogAfter restore_log;
+  const std::function<bool()> stop =
+      parts.stop_requested ? parts.stop_requested : std::function<bool()>([] { return g_stop.load(); });
+  std::optional<capture::ScanFolder> folder;
+  try {
+    if (!request.resume.empty()) {
+      folder = capture::ScanFolder::open_for_resume(request.resume);
+      if (folder->complete()) {
+        out << request.resume << " is complete (" << folder->next_index() << " shots): nothing to do\n";
+        return 0;
+      }
+    }
+    if (!parts.camera) parts.camera = capture::open_camera(c.camera);
+    if (!parts.link) {
+      parts.link = capture::make_serial_link(capture::choose_port(c.port, serial::list_ports()), c.baud);
+    }
+    capture::TurntableOptions table_options;
+    table_options.boot_timeout_ms = parts.boot_timeout_ms >= 0 ? parts.boot_timeout_ms : c.motion.boot_timeout_ms;
+    table_options.move_timeout_ms = c.motion.move_timeout_ms;
+    table_options.tolerance_deg = c.motion.position_tolerance_deg;
+    table_options.stop_requested = stop;
+    capture::Turntable turntable(std::move(parts.link), table_options);
+    const std::string identity = turntable.connect();
+    if (!folder) {
+      capture::ScanManifest manifest;
+      manifest.images = c.images;
+      manifest.start_deg = c.start_deg;
+      manifest.direction = c.direction;
+      manifest.mode = c.mode;
+      manifest.camera = parts.camera->describe();
+      manifest.board = identity;
+      manifest.profile = profile_json(machine, c.profile);
+      manifest.created = capture::utc_timestamp(std::chrono::system_clock::now());
+      folder = capture::ScanFolder::create(request.out.empty() ? dated_folder() : fs::path(request.out),
+                                           manifest);
+    }
+    start_log(folder->dir());
+    spdlog::info("scan {} with {} on {}, board {}", folder->dir().string(), parts.camera->describe(),
+                 turntable.command("STATUS").raw, identity);
+
+    capture::Progress progress(err, folder->manifest().images, isatty(STDERR_FILENO) != 0);
+    capture::ScanOptions options;
+    options.settle_ms = c.motion.settle_ms;
+    options.reshoots = c.shots.reshoots;
+    options.checks = {c.shots.min_sharpness_ratio, c.shots.min_level, c.shots.max_level, c.shots.max_clipped};
+    options.spin_rpm = c.motion.spin_rpm;
+    options.home = c.motion.home;
+    options.stop_requested = stop;
+    int taken = 0;
+    options.on_shot = [&](const capture::ScanFolder& f, double seconds) {
+      progress.update(f.next_index(), ++taken, f.shots().back().commanded_deg, seconds);
+    };
+    const capture::ScanSummary summary = capture::run_capture(*folder, turntable, *parts.camera, options);
+    progress.finish();
+    print_summary(summary, *folder, turntable, out);
+    spdlog::info("{} of {} shots, {} re-shoots", folder->next_index(), folder->manifest().images, summary.reshoots);
+    if (summary.interrupted) return 130;
+  } catch (const config::ConfigError& e) {
+    err << "scanhost scan: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "scanhost scan: " << e.what() << "\n";
+    if (folder) {
+      spdlog::error("{}", e.what());
+      err << "  the folder keeps its " << folder->next_index() << " whole shots; continue with: "
+          << "scanhost scan --resume " << folder->dir().string() << "\n";
+    }
+    return 1;
+  }
+  if (!c.reconstruct) return 0;
+  sfm::ReconstructCommand reconstruct;
+  reconstruct.input = folder->dir();
+  return sfm::run_reconstruct(reconstruct, out, err);
+}
+
+}  // namespace app
+
+namespace app {
+
+void add_scan_command(CLI::App& app, int* exit_code) {
+  auto r = std::make_shared<ScanRequest>();
+  CLI::App* sub = app.add_subcommand("scan", "Capture evenly spaced images of the object on the turntable");
+  sub->add_option("--config", r->config_file, "Scan configuration (TOML); flags override it")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--images,-n", r->images, "Number of evenly spaced shots over 360° (default 80)");
+  sub->add_option("--out,-o", r->out, "Scan folder to create (default: ./scan-YYYYMMDD-HHMMSS)");
+  sub->add_option("--resume", r->resume, "Continue the scan folder DIR at its first missing shot")
+      ->check(CLI::ExistingDirectory)
+      ->excludes("--out");
+  sub->add_flag("--sim", r->sim, "Scan the built-in simulator instead of a board");
+  sub->add_option("--port", r->port, "Board's serial port, or auto (default): the one board found");
+  sub->add_option("--baud", r->baud, "Serial speed (default 115200)");
+  sub->add_option("--profile", r->profile, "Machine profile (TOML)");
+  sub->add_option("--start-deg", r->start_deg, "Angle of the first shot (default 0)");
+  sub->add_option("--direction", r->direction, "ccw (default) or cw, seen from above");
+  sub->add_option("--mode", r->mode, "step (default): stop at each angle; continuous: spin and shoot on @pos");
+  sub->add_option("--spin-rpm", r->spin_rpm, "Platter speed in continuous mode (default 1)");
+  sub->add_flag("--home", r->home, "Seek the home switch before the first shot");
+  sub->add_option("--settle-ms", r->settle_ms, "Extra wait after the board's @done (default 0)");
+  sub->add_option("--reshoots", r->reshoots, "Re-shoots of a failed or rejected shot (default 3)");
+  sub->add_option("--camera", r->camera, "network (default), opencv, gphoto2, gpio or folder");
+  sub->add_option("--camera-address", r->camera_address, "network camera host:port");
+  sub->add_option("--camera-source", r->camera_source, "opencv: device (0, /dev/video0), stream URL or file");
+  sub->add_option("--camera-folder", r->camera_folder, "folder: images to import; gpio: pickup folder");
+  sub->add_option("--gpio-chip", r->gpio_chip, "gpio: chip (default gpiochip0)");
+  sub->add_option("--gpio-line", r->gpio_line, "gpio: line offset (default 17)");
+  sub->add_option("--pulse-ms", r->pulse_ms, "gpio: shutter pulse (default 100)");
+  sub->add_flag("--active-low", r->active_low, "gpio: the shutter line is active low");
+  sub->add_flag("--keep-on-card", r->keep_on_card, "gphoto2: leave each shot on the memory card too");
+  sub->add_option("--camera-timeout-ms", r->camera_timeout_ms, "One capture's time limit (default 15000)");
+  sub->add_flag("--no-reconstruct", r->no_reconstruct, "Capture only; run `scanhost reconstruct` later");
+  sub->callback([r, exit_code] { *exit_code = run_scan(*r, ScanParts{}, std::cout, std::cerr); });
+}
+
+}  // namespace app

@@ -1,0 +1,259 @@
+#include "capture/scan_writer.h"
+
+#include <fcntl.h>
+#include <openssl/evp.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace capture {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void system_error(const std::string& what, const fs::path& path) {
+  throw std::runtime_error(what + " " + path.string() + ": " + std::strerror(errno));
+}
+
+void write_all(int fd, const std::string& bytes, const fs::path& path) {
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) system_error("cannot write", path);
+    done += static_cast<size_t>(n);
+  }
+}
+
+void fsync_folder(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) system_error("cannot open folder", dir);
+  const int result = ::fsync(fd);
+  ::close(fd);
+  if (result != 0) system_error("cannot fsync folder", dir);
+}
+
+// Appends one line and fsyncs it before returning: the record is on disk before the next move.
+void append_line(const fs::path& path, const std::string& line) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) system_error("cannot open", path);
+  try {
+    write_all(fd, line + "\n", path);
+    if (::fsync(fd) != 0) system_error("cannot fsync", path);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+json manifest_json(const ScanManifest& m) {
+  return json{{"format", 1},
+              {"images", m.images},
+              {"start_deg", m.start_deg},
+              {"direction", m.direction > 0 ? "ccw" : "cw"},
+              {"step_deg", 360.0 / m.images},
+              {"mode", m.mode},
+              {"camera", m.intrinsics},
+              {"camera_device", m.camera},
+              {"board", m.board},
+              {"machine_profile", m.profile},
+              {"created", m.created}};
+}
+
+ScanManifest manifest_from_json(const json& j) {
+  ScanManifest m;
+  if (j.at("format").get<int>() != 1) throw std::runtime_error("unsupported format (expected 1)");
+  m.images = j.at("images").get<int>();
+  if (m.images < 1) throw std::runtime_error("\"images\" must be at least 1");
+  m.start_deg = j.at("start_deg").get<double>();
+  m.direction = j.at("direction").get<std::string>() == "cw" ? -1 : +1;
+  m.mode = j.value("mode", std::string("step"));
+  m.intrinsics = j.value("camera", json());
+  m.camera = j.value("camera_device", std::string());
+  m.board = j.value("board", std::string());
+  m.profile = j.value("machine_profile", json());
+  m.created = j.value("created", std::string());
+  return m;
+}
+
+}  // namespace
+
+double ScanManifest::commanded_deg(int index) const {
+  return start_deg + direction * 360.0 * index / images;
+}
+
+std::string sha256_hex(const void* data, size_t size) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_Digest(data, size, digest, &length, EVP_sha256(), nullptr) != 1) {
+    throw std::runtime_error("SHA-256 failed (OpenSSL)");
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < length; ++i) {
+    out += hex[digest[i] >> 4];
+    out += hex[digest[i] & 15];
+  }
+  return out;
+}
+
+std::string utc_timestamp(std::chrono::system_clock::time_point time) {
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(time.time_since_epoch()).count();
+  const std::time_t seconds = static_cast<std::time_t>(ms / 1000);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
+                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec,
+                static_cast<int>(ms % 1000));
+  return buffer;
+}
+
+void write_file_atomically(const fs::path& path, const std::string& bytes) {
+  const fs::path temporary = path.string() + ".tmp";
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) system_error("cannot create", temporary);
+  try {
+    write_all(fd, bytes, temporary);
+    if (::fsync(fd) != 0) system_error("cannot fsync", temporary);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    throw;
+  }
+  ::close(fd);
+  if (::rename(temporary.c_str(), path.c_str()) != 0) system_error("cannot rename onto", path);
+  fsync_folder(path.parent_path().empty() ? fs::path(".") : path.parent_path());
+}
+
+json record_to_json(const ShotRecord& r) {
+  return json{{"index", r.index},
+              {"file", r.file},
+              {"commanded_deg", r.commanded_deg},
+              {"reported_deg", r.reported_deg ? json(*r.reported_deg) : json()},
+              {"triggered_at", r.triggered_at},
+              {"received_at", r.received_at},
+              {"sharpness", r.sharpness},
+              {"mean_level", r.mean_level},
+              {"attempts", r.attempts},
+              {"rejected", r.rejected},
+              {"camera", r.camera},
+              {"sha256", r.sha256}};
+}
+
+ShotRecord record_from_json(const json& j) {
+  ShotRecord r;
+  r.index = j.at("index").get<int>();
+  r.file = j.at("file").get<std::string>();
+  r.commanded_deg = j.at("commanded_deg").get<double>();
+  if (j.contains("reported_deg") && !j["reported_deg"].is_null()) {
+    r.reported_deg = j["reported_deg"].get<double>();
+  }
+  r.triggered_at = j.value("triggered_at", std::string());
+  r.received_at = j.value("received_at", std::string());
+  r.sharpness = j.value("sharpness", 0.0);
+  r.mean_level = j.value("mean_level", 0.0);
+  r.attempts = j.value("attempts", 1);
+  r.rejected = j.value("rejected", std::vector<std::string>());
+  r.camera = j.value("camera", std::string());
+  r.sha256 = j.at("sha256").get<std::string>();
+  return r;
+}
+
+std::string ScanFolder::file_for(int index, const std::string& extension) {
+  char name[32];
+  std::snprintf(name, sizeof name, "images/%04d", index);
+  return name + extension;
+}
+
+ScanFolder ScanFolder::create(const fs::path& dir, const ScanManifest& manifest) {
+  if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir))) {
+    throw std::runtime_error(dir.string() + " already exists and is not empty: give another --out, "
+                             "or continue it with --resume " + dir.string());
+  }
+  if (manifest.images < 1) throw std::runtime_error("a scan needs at least one image");
+  fs::create_directories(dir / "images");
+  write_file_atomically(dir / "scan.json", manifest_json(manifest).dump(2) + "\n");
+  write_file_atomically(dir / "journal.jsonl", "");
+  ScanFolder folder;
+  folder.dir_ = dir;
+  folder.manifest_ = manifest;
+  return folder;
+}
+
+ScanFolder ScanFolder::open_for_resume(const fs::path& dir) {
+  ScanFolder folder;
+  folder.dir_ = dir;
+  const fs::path scan_json = dir / "scan.json";
+  if (!fs::is_regular_file(scan_json)) {
+    throw std::runtime_error(dir.string() + " is not a scan folder (no scan.json)");
+  }
+  try {
+    folder.manifest_ = manifest_from_json(json::parse(read_text(scan_json)));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(scan_json.string() + ": " + e.what());
+  }
+  fs::create_directories(dir / "images");
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir / "images")) {
+    if (entry.path().extension() == ".tmp") fs::remove(entry.path());  // a write cut short
+  }
+  const fs::path journal = dir / "journal.jsonl";
+  const std::string text = fs::exists(journal) ? read_text(journal) : std::string();
+  size_t kept = 0;  // bytes of whole, valid lines
+  for (size_t start = 0; start < text.size();) {
+    const size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end == std::string::npos ? end : end - start);
+    const std::string where = journal.string() + " line " + std::to_string(folder.shots_.size() + 1);
+    ShotRecord record;
+    try {
+      record = record_from_json(json::parse(line));
+    } catch (const std::exception& e) {
+      if (end == std::string::npos || text.find('\n', end + 1) == std::string::npos) break;  // torn
+      throw std::runtime_error(where + ": " + e.what());
+    }
+    if (end == std::string::npos) break;  // complete JSON but no line end: rewrite it
+    if (record.index != folder.next_index()) {
+      throw std::runtime_error(where + ": index " + std::to_string(record.index) + ", expected " +
+                               std::to_string(folder.next_index()));
+    }
+    const std::string image = read_text(dir / record.file);
+    if (sha256_hex(image.data(), image.size()) != record.sha256) {
+      throw std::runtime_error((dir / record.file).string() +
+                               " does not match its checksum in the journal: it was changed");
+    }
+    folder.shots_.push_back(record);
+    start = end + 1;
+    kept = start;
+  }
+  if (kept != text.size()) write_file_atomically(journal, text.substr(0, kept));
+  return folder;
+}
+
+void ScanFolder::commit(ShotRecord record, const std::vector<uint8_t>& image,
+                        const std::string& extension) {
+  if (record.index != next_index()) {
+    throw std::logic_error("shot " + std::to_string(record.index) + " committed out of order");
+  }
+  record.file = file_for(record.index, extension);
+  record.sha256 = sha256_hex(image.data(), image.size());
+  write_file_atomically(dir_ / record.file, std::string(image.begin(), image.end()));
+  append_line(dir_ / "journal.jsonl", record_to_json(record).dump());
+  shots_.push_back(std::move(record));
+}
+
+}  // namespace capture

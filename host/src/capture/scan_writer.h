@@ -1,0 +1,87 @@
+// The writing side of the scan folder (scan/scan_folder.h reads it): scan.json written once,
+// each image written atomically (temporary file, fsync, rename) and then its journal record
+// appended and fsynced, so that after a crash or Ctrl-C the folder holds only whole shots and
+// `--resume` continues at the first missing one.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace capture {
+
+struct ScanManifest {
+  int images = 0;  // N, evenly spaced over 360°
+  double start_deg = 0;
+  int direction = +1;  // +1 counter-clockwise from above, -1 clockwise
+  std::string mode = "step";
+  std::string camera;            // the camera's description
+  std::string board;             // firmware identity from the boot banner
+  nlohmann::json profile;        // the machine profile in use
+  nlohmann::json intrinsics;     // scan::CameraIntrinsics as JSON when known, else null
+  std::string created;           // UTC, ISO 8601
+
+  // The turntable angle of shot `index`: start + direction * index * 360 / N (not wrapped).
+  double commanded_deg(int index) const;
+};
+
+struct ShotRecord {
+  int index = 0;
+  std::string file;  // relative to the scan folder, e.g. images/0007.jpg
+  double commanded_deg = 0;
+  std::optional<double> reported_deg;  // from the board's `@done` / `@pos`
+  std::string triggered_at;            // UTC, ISO 8601 with milliseconds
+  std::string received_at;
+  double sharpness = 0;
+  double mean_level = 0;
+  int attempts = 1;                  // captures taken for this shot, the kept one included
+  std::vector<std::string> rejected;  // why the earlier attempts were not kept
+  std::string camera;
+  std::string sha256;  // of the image file
+};
+
+class ScanFolder {
+ public:
+  // Creates `dir` (which must not exist or be empty) with images/ and scan.json. Throws
+  // std::runtime_error naming the folder.
+  static ScanFolder create(const std::filesystem::path& dir, const ScanManifest& manifest);
+  // Opens a folder written by create(): reads scan.json and the journal, drops a torn last
+  // journal line and stray temporary files, checks every kept image against its checksum.
+  static ScanFolder open_for_resume(const std::filesystem::path& dir);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  const ScanManifest& manifest() const { return manifest_; }
+  const std::vector<ShotRecord>& shots() const { return shots_; }
+  // The first shot not yet in the journal.
+  int next_index() const { return static_cast<int>(shots_.size()); }
+  bool complete() const { return next_index() >= manifest_.images; }
+  // The file name (relative) that shot `index` gets.
+  static std::string file_for(int index, const std::string& extension);
+  // Writes the image atomically, then appends its record; `record.index` must be next_index().
+  // Fills in record.file and record.sha256.
+  void commit(ShotRecord record, const std::vector<uint8_t>& image, const std::string& extension);
+
+ private:
+  std::filesystem::path dir_;
+  ScanManifest manifest_;
+  std::vector<ShotRecord> shots_;
+};
+
+// Writes `bytes` to a temporary file beside `path`, fsyncs it, renames it over `path` and
+// fsyncs the folder. Throws std::runtime_error naming the file and the system's reason.
+void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
+// Hex SHA-256 (OpenSSL).
+std::string sha256_hex(const void* data, size_t size);
+// UTC time as 2026-12-13T14:15:06.123Z.
+std::string utc_timestamp(std::chrono::system_clock::time_point time);
+
+// One journal line and back; record_from_json throws nlohmann::json::exception on a bad field.
+nlohmann::json record_to_json(const ShotRecord& record);
+ShotRecord record_from_json(const nlohmann::json& j);
+
+}  // namespace capture

@@ -1,0 +1,222 @@
+#include "capture/turntable.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "protocol/codes.h"
+#include "serial/pty_port.h"
+
+namespace capture {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class SerialLink : public Link {
+ public:
+  SerialLink(std::string port, int baud) : port_(std::move(port)), baud_(baud) {}
+  serial::ByteStream& open() override {
+    stream_.reset();  // close the old descriptor before the device comes back
+    stream_ = serial::open_port(port_, baud_);
+    return *stream_;
+  }
+  std::string describe() const override { return port_; }
+
+ private:
+  std::string port_;
+  int baud_;
+  std::unique_ptr<serial::ByteStream> stream_;
+};
+
+// Milli-unit decimal as the protocol writes it.
+std::string milli(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value);
+  return text;
+}
+
+}  // namespace
+
+std::unique_ptr<Link> make_serial_link(const std::string& port, int baud) {
+  return std::make_unique<SerialLink>(port, baud);
+}
+
+Turntable::Turntable(std::unique_ptr<Link> link, TurntableOptions options)
+    : link_(std::move(link)), options_(std::move(options)) {}
+
+int Turntable::retransmissions() const {
+  return retransmissions_before_ + (client_ ? client_->retransmissions() : 0);
+}
+
+std::string Turntable::connect() {
+  open_client();
+  return identity_;
+}
+
+// Opens the link, waits for the banner (opening a UNO resets it), then asks INFO and checks the
+// protocol version. True when the board booted, i.e. lost its position.
+bool Turntable::open_client() {
+  board::ClientOptions client_options = options_.client;
+  if (client_) {
+    retransmissions_before_ += client_->retransmissions();
+    client_options.first_seq = static_cast<uint16_t>(client_->last_seq() + 101);
+  }
+  client_.reset();
+  serial::ByteStream& stream = link_->open();
+  client_ = std::make_unique<board::BoardClient>(stream, client_options);
+  client_->on_damaged_line(
+      [](const std::string& raw) { spdlog::debug("damaged line from the board: {}", raw); });
+  bool booted = false;
+  try {
+    client_->wait_event("@boot", std::nullopt, options_.boot_timeout_ms);
+    booted = true;
+  } catch (const board::ProtocolError&) {
+    spdlog::debug("no @boot banner from {}: the board was already running", link_->describe());
+  }
+  const board::BoardLine info = client_->command("INFO");
+  if (info.get_int("proto") != proto::kProtocolVersion) {
+    throw board::ProtocolError(
+        "the board on " + link_->describe() + " speaks protocol v" + info.get("proto") +
+        " but scanhost speaks v" + std::to_string(proto::kProtocolVersion) +
+        ": flash the matching firmware with `cmake --build build --target flash` (configure "
+        "with -DFLASH_PORT=" + link_->describe() + ")");
+  }
+  identity_ = "fw=" + (info.has("fw") ? info.get("fw") : std::string("?")) + " proto=" + info.get("proto");
+  return booted;
+}
+
+void Turntable::reconnect() {
+  ++reconnects_;
+  spdlog::warn("the board's port {} vanished: waiting for it to come back", link_->describe());
+  const auto deadline = Clock::now() + std::chrono::milliseconds(options_.reconnect_timeout_ms);
+  for (;;) {
+    if (options_.stop_requested()) throw Interrupted();
+    try {
+      if (open_client()) after_reset();
+      break;
+    } catch (const serial::SerialError& e) {
+      if (Clock::now() > deadline) {
+        throw serial::SerialError(std::string(e.what()) + " (and it did not come back within " +
+                                  std::to_string(options_.reconnect_timeout_ms / 1000) + " s)");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  const board::BoardLine status = client_->command("STATUS");
+  spdlog::info("reconnected to {} ({}): {}", link_->describe(), identity_, status.raw);
+}
+
+// The firmware restarted and its position is lost: home again before any further move.
+void Turntable::after_reset() {
+  ++resets_;
+  spdlog::warn("the board restarted (firmware reset): homing again");
+  try {
+    home();
+  } catch (const board::BoardError& e) {
+    throw board::ProtocolError(std::string("the board restarted and lost its position, and homing "
+                                           "failed: ") + e.what() + "; home it by hand, then --resume");
+  }
+}
+
+board::BoardLine Turntable::command(const std::string& text) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return client_->command(text);
+    } catch (const serial::PortVanished&) {
+      if (attempt >= 2) throw;
+      reconnect();
+    }
+  }
+}
+
+// A `@done` can be lost on a noisy line: after status_poll_ms of silence STATUS is asked, and an
+// idle board at the end of the move counts as done.
+board::BoardLine Turntable::wait_done(uint16_t seq) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(options_.move_timeout_ms);
+  const auto poll_every = std::chrono::milliseconds(options_.status_poll_ms);
+  auto next_poll = Clock::now() + poll_every;
+  std::optional<board::BoardLine> idle;
+  while (Clock::now() < deadline) {
+    if (options_.stop_requested()) throw Interrupted();
+    std::optional<board::BoardLine> event = client_->next_event(idle ? 0 : 50);
+    if (event && event->word == "@done" && event->seq == seq) return *event;
+    if (event && event->word == "@boot") throw FirmwareReset{};
+    if (event && event->word == "@alarm") {
+      throw board::BoardError(event->has("code") ? static_cast<int>(event->get_int("code")) : -1,
+                              event->raw, "waiting for @done");
+    }
+    if (event) continue;
+    if (idle) {  // nothing else queued behind the STATUS reply
+      spdlog::warn("no @done N{} from the board (lost on the line?); STATUS: {}", seq, idle->raw);
+      return *idle;
+    }
+    if (Clock::now() < next_poll) continue;
+    next_poll = Clock::now() + poll_every;
+    board::BoardLine status = client_->command("STATUS");
+    if (status.has("state") && status.get("state") == "idle" && status.has("deg")) idle = status;
+  }
+  throw board::ProtocolError("no @done N" + std::to_string(seq) + " from the board within " +
+                             std::to_string(options_.move_timeout_ms) + " ms");
+}
+
+double Turntable::move_to(double deg) {
+  std::string last_problem;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    try {
+      command("MOVE deg=" + milli(deg));
+      const board::BoardLine done = wait_done(client_->last_seq());
+      const double reported = done.get_milli("deg");
+      if (std::fabs(reported - deg) <= options_.tolerance_deg) return reported;
+      last_problem = "it reported " + milli(reported) + "°";
+      spdlog::warn("MOVE to {}°: {}; moving again", milli(deg), last_problem);
+    } catch (const FirmwareReset&) {
+      last_problem = "the board restarted";
+      after_reset();
+    } catch (const serial::PortVanished&) {
+      last_problem = "the port vanished";
+      reconnect();
+    }
+  }
+  throw board::ProtocolError("the turntable did not reach " + milli(deg) + "° (" + last_problem + ")");
+}
+
+void Turntable::home() {
+  command("HOME");
+  try {
+    wait_done(client_->last_seq());
+  } catch (const FirmwareReset&) {
+    throw board::ProtocolError("the board restarted while homing");
+  }
+}
+
+void Turntable::spin(double rpm) { command("SPIN rpm=" + milli(rpm)); }
+
+std::optional<double> Turntable::next_position(int timeout_ms) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (Clock::now() < deadline) {
+    if (options_.stop_requested()) throw Interrupted();
+    std::optional<board::BoardLine> event = client_->next_event(20);
+    if (!event) continue;
+    if (event->word == "@pos" && event->has("deg")) return event->get_milli("deg");
+    if (event->word == "@boot") {
+      throw board::ProtocolError("the board restarted during a continuous scan: --resume it");
+    }
+    if (event->word == "@alarm") throw board::BoardError(-1, event->raw, "spinning");
+  }
+  return std::nullopt;
+}
+
+void Turntable::stop() noexcept {
+  if (!client_) return;
+  try {
+    client_->command("STOP");
+    client_->command("OUT off");
+  } catch (const std::exception& e) {
+    spdlog::warn("stopping the turntable: {}", e.what());
+  }
+}
+
+}  // namespace capture

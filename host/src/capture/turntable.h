@@ -1,0 +1,89 @@
+// The turntable as the scan sees it: absolute moves that end in the board's `@done`, spinning
+// with `@pos` events, and stopping. It survives the port vanishing (reopens it and waits for the
+// board) and a firmware reset (re-homes, then repeats the move), and checks each reported angle.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "board/board_client.h"
+#include "serial/serial_port.h"
+
+namespace capture {
+
+// The user asked to stop (Ctrl-C): raised out of a wait so the scan can stop the motor.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+// Opens the byte stream to the board, again after it vanished.
+class Link {
+ public:
+  virtual ~Link() = default;
+  // Opens (or reopens) the stream; throws serial::SerialError while the port is absent.
+  virtual serial::ByteStream& open() = 0;
+  virtual std::string describe() const = 0;
+};
+
+// A serial port by name (libserialport, or termios for a pseudo-terminal).
+std::unique_ptr<Link> make_serial_link(const std::string& port, int baud);
+
+struct TurntableOptions {
+  int boot_timeout_ms = 3000;       // for `@boot` after opening; no banner: asked INFO instead
+  int move_timeout_ms = 30000;      // MOVE or HOME to its `@done`
+  int reconnect_timeout_ms = 15000;  // how long a vanished port may stay away
+  double tolerance_deg = 0.2;       // reported against commanded angle
+  int status_poll_ms = 1000;        // silence while moving before STATUS is asked
+  board::ClientOptions client;
+  std::function<bool()> stop_requested = [] { return false; };
+};
+
+class Turntable {
+ public:
+  Turntable(std::unique_ptr<Link> link, TurntableOptions options);
+
+  // Opens the link and greets the board; returns its identity ("fw=... proto=...").
+  std::string connect();
+  // Moves to `deg` (absolute, not wrapped) and waits for `@done`; returns the reported angle.
+  // Throws Interrupted, board::BoardError, board::ProtocolError, serial::SerialError.
+  double move_to(double deg);
+  // Seeks the home switch and waits for its `@done`.
+  void home();
+  // Spins at `rpm` (negative: clockwise); angles then arrive as `@pos` events.
+  void spin(double rpm);
+  // The angle of the next `@pos` event within timeout_ms, or nullopt.
+  std::optional<double> next_position(int timeout_ms);
+  // Decelerates to a stop and switches the outputs off. Never throws (it runs while unwinding).
+  void stop() noexcept;
+  // One command with the reconnect policy; returns the `ok` reply.
+  board::BoardLine command(const std::string& text);
+
+  int reconnects() const { return reconnects_; }
+  int firmware_resets() const { return resets_; }
+  int retransmissions() const;
+  const std::string& identity() const { return identity_; }
+
+ private:
+  // The board restarted (a `@boot` arrived): its position is lost.
+  struct FirmwareReset {};
+
+  bool open_client();
+  void reconnect();
+  void after_reset();
+  // Waits for `@done` with `seq`; throws FirmwareReset when `@boot` arrives first.
+  board::BoardLine wait_done(uint16_t seq);
+
+  std::unique_ptr<Link> link_;
+  TurntableOptions options_;
+  std::unique_ptr<board::BoardClient> client_;
+  std::string identity_;
+  int reconnects_ = 0;
+  int resets_ = 0;
+  int retransmissions_before_ = 0;  // of clients replaced by a reconnect
+};
+
+}  // namespace capture
