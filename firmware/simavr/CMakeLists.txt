@@ -21,3 +21,15 @@ target_link_libraries(turntable_simavr PUBLIC PkgConfig::SIMAVR scanner_protocol
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(turntable-simavr main.cpp)
 target_link_libraries(turntable-simavr PRIVATE turntable_simavr CLI11::CLI11)
+
+# bench-firmware: figures of the real .elf (README, "Firmware in simavr"). Not part of `all`.
+add_executable(turntable-simavr-bench EXCLUDE_FROM_ALL bench_firmware.cpp)
+target_link_libraries(turntable-simavr-bench PRIVATE turntable_simavr CLI11::CLI11)
+if(SCANNER_HAVE_FIRMWARE)
+  find_program(AVR_SIZE avr-size)
+  add_custom_target(bench-firmware
+    COMMAND turntable-simavr-bench --elf ${FIRMWARE_ELF} --avr-size ${AVR_SIZE}
+    DEPENDS turntable-simavr-bench firmware-avr
+    COMMENT "bench-firmware: the real turntable.elf in simavr"
+    USES_TERMINAL)
+endif()
