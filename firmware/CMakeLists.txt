@@ -13,7 +13,17 @@ endif()
 set(PROTOCOL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../protocol")
 set(CORE_SOURCES
   src/command.cpp
-  src/report.cpp)
+  src/config_command.cpp
+  src/dcmotor.cpp
+  src/firmware.cpp
+  src/homing.cpp
+  src/machine.cpp
+  src/planner.cpp
+  src/report.cpp
+  src/safety.cpp
+  src/serial_queue.cpp
+  src/settings.cpp
+  src/stepper.cpp)
 
 if(NOT CMAKE_CROSSCOMPILING)
   add_library(firmware_core STATIC ${CORE_SOURCES})

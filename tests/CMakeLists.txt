@@ -8,13 +8,6 @@ add_executable(protocol_tests
 target_link_libraries(protocol_tests PRIVATE scanner_protocol GTest::gtest_main)
 gtest_discover_tests(protocol_tests)
 
-add_executable(firmware_core_tests
-  firmware/fake_hal.cpp
-  firmware/command_test.cpp)
-target_include_directories(firmware_core_tests PRIVATE firmware)
-target_link_libraries(firmware_core_tests PRIVATE firmware_core GTest::gtest_main)
-gtest_discover_tests(firmware_core_tests)
-
 # Every other test area (host, fuzz, simavr, sim, scan, sfm, dense, mechanics, ...) keeps its
 # own CMakeLists.txt in its folder.
 file(GLOB area_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -1,34 +1,248 @@
 #include "command.h"
 
+#include "machine.h"
+#include "protocol/fixed.h"
 #include "protocol/line.h"
 #include "report.h"
+#include "safety.h"
+#include "settings.h"
 #include "version.h"
 
 namespace command {
 namespace {
 
+using proto::Error;
+using proto::Field;
+using proto::FlashStr;
+using proto::Line;
+using proto::LineWriter;
+
 proto::LineReaderWithBuffer<proto::kMaxCommandLine> reader;
 
-void execute(const proto::Line& line) {
-  if (line.word_is(PROTO_STR("INFO"))) {
-    proto::LineWriter reply = report::begin(PROTO_STR("ok"));
-    if (line.has_seq) reply.seq(line.seq);
-    reply.field(PROTO_STR("proto"), proto::kProtocolVersion)
-        .field(PROTO_STR("fw"), PROTO_STR(FIRMWARE_VERSION));
-    report::send(reply);
-    return;
+// Checks that every field is key=value with key `a` or `b` (b.p may be null), each once.
+Error keys_only(const Line& line, FlashStr a, FlashStr b) {
+  uint8_t seen_a = 0, seen_b = 0;
+  for (uint8_t i = 0; i < line.field_count; ++i) {
+    const Field& f = line.fields[i];
+    if (f.value == nullptr) return Error::kBadArgument;
+    if (f.key_is(a)) {
+      ++seen_a;
+    } else if (b.p != nullptr && f.key_is(b)) {
+      ++seen_b;
+    } else {
+      return Error::kBadArgument;
+    }
   }
-  report::error(line.has_seq, line.seq, proto::Error::kUnknownCommand);
+  return seen_a > 1 || seen_b > 1 ? Error::kBadArgument : Error::kNone;
+}
+
+// Exactly one of keys a and b: `*which` is 0 for a, 1 for b.
+Error one_of(const Line& line, FlashStr a, FlashStr b, const Field** field, uint8_t* which) {
+  const Error e = keys_only(line, a, b);
+  if (e != Error::kNone) return e;
+  if (line.field_count == 0) return Error::kMissingArgument;
+  if (line.field_count > 1) return Error::kBadArgument;
+  *field = &line.fields[0];
+  *which = line.fields[0].key_is(a) ? 0 : 1;
+  return Error::kNone;
+}
+
+// The single bare word on/off: `*on` set.
+Error on_off(const Line& line, bool* on) {
+  if (line.field_count == 0) return Error::kMissingArgument;
+  const Field& f = line.fields[0];
+  if (line.field_count > 1 || f.value != nullptr) return Error::kBadArgument;
+  if (f.key_is(PROTO_STR("on"))) {
+    *on = true;
+  } else if (f.key_is(PROTO_STR("off"))) {
+    *on = false;
+  } else {
+    return Error::kBadValue;
+  }
+  return Error::kNone;
+}
+
+Error no_args(const Line& line) {
+  return line.field_count ? Error::kBadArgument : Error::kNone;
+}
+
+bool int_value(const Field& f, int32_t* v) {
+  return proto::parse_int32(f.value, f.value_len, v);
+}
+bool milli_value(const Field& f, int32_t* v) {
+  return proto::parse_milli(f.value, f.value_len, v);
+}
+
+Error info(const Line& line, LineWriter& out) {
+  out.field(PROTO_STR("proto"), proto::kProtocolVersion)
+      .field(PROTO_STR("fw"), PROTO_STR(FIRMWARE_VERSION))
+      .field(PROTO_STR("caps"), PROTO_STR(FIRMWARE_CAPS))
+      .field(PROTO_STR("motor"),
+             settings::config.motor == settings::kDc ? PROTO_STR("dc") : PROTO_STR("stepper"))
+      .field(PROTO_STR("rev_num"), settings::units_per_rev_num())
+      .field(PROTO_STR("rev_den"), settings::units_per_rev_den());
+  return no_args(line);
+}
+
+Error status(const Line& line, LineWriter& out) {
+  report::status_fields(out);
+  return no_args(line);
+}
+
+// MOVE (absolute) and MOVR (relative): deg= in degrees, or steps=.
+Error move(const Line& line, LineWriter& out, bool relative) {
+  const Field* f;
+  uint8_t which;
+  Error e = one_of(line, PROTO_STR("deg"), PROTO_STR("steps"), &f, &which);
+  if (e != Error::kNone) return e;
+  int32_t value;
+  if (!(which == 0 ? milli_value(*f, &value) : int_value(*f, &value))) return Error::kBadValue;
+  int64_t target;
+  int32_t units, mdeg;
+  if (which == 0) {
+    // Degrees: each target is rounded from the commanded angle, so rounding never accumulates.
+    target = relative ? static_cast<int64_t>(machine::target_mdeg()) + value : value;
+    if (target > 2147483647LL || target < -2147483647LL) return Error::kOutOfRange;
+    mdeg = static_cast<int32_t>(target);
+    if (!settings::mdeg_to_units(mdeg, &units)) return Error::kOutOfRange;
+  } else {
+    target = relative ? static_cast<int64_t>(machine::position()) + value : value;
+    if (target > 2147483647LL || target < -2147483647LL) return Error::kOutOfRange;
+    units = static_cast<int32_t>(target);
+    mdeg = settings::units_to_mdeg(units);
+  }
+  e = machine::move_to(units, mdeg, line.has_seq, line.seq);
+  if (e == Error::kNone) out.field(PROTO_STR("target"), units).field_milli(PROTO_STR("deg"), mdeg);
+  return e;
+}
+
+Error move_abs(const Line& line, LineWriter& out) {
+  return move(line, out, false);
+}
+Error move_rel(const Line& line, LineWriter& out) {
+  return move(line, out, true);
+}
+
+// SPIN rpm=<platter rpm, 3 decimals> or speed=<steps/s>, signed.
+Error spin(const Line& line, LineWriter& out) {
+  const Field* f;
+  uint8_t which;
+  const Error e = one_of(line, PROTO_STR("rpm"), PROTO_STR("speed"), &f, &which);
+  if (e != Error::kNone) return e;
+  int32_t value;
+  if (!(which == 0 ? milli_value(*f, &value) : int_value(*f, &value))) return Error::kBadValue;
+  int64_t v = value;
+  if (which == 0) {
+    const int64_t n = v * settings::units_per_rev_num();
+    const int64_t d = static_cast<int64_t>(60000) * settings::units_per_rev_den();
+    v = n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
+  }
+  if (v == 0 || v > settings::config.max_speed || v < -settings::config.max_speed) {
+    return Error::kOutOfRange;
+  }
+  const Error r = machine::spin(static_cast<int32_t>(v), line.has_seq, line.seq);
+  if (r == Error::kNone) out.field(PROTO_STR("speed"), static_cast<int32_t>(v));
+  return r;
+}
+
+Error stop(const Line& line, LineWriter&) {
+  const Error e = no_args(line);
+  return e != Error::kNone ? e : machine::stop();
+}
+
+Error estop(const Line& line, LineWriter&) {
+  const Error e = no_args(line);
+  if (e == Error::kNone) safety::raise(proto::Alarm::kEstop);
+  return e;
+}
+
+Error clear(const Line& line, LineWriter&) {
+  const Error e = no_args(line);
+  return e != Error::kNone ? e : safety::clear();
+}
+
+Error home(const Line& line, LineWriter&) {
+  const Error e = no_args(line);
+  return e != Error::kNone ? e : machine::home(line.has_seq, line.seq);
+}
+
+Error zero(const Line& line, LineWriter&) {
+  const Error e = no_args(line);
+  return e != Error::kNone ? e : machine::zero();
+}
+
+Error outputs(const Line& line, LineWriter&) {
+  bool on;
+  const Error e = on_off(line, &on);
+  return e != Error::kNone ? e : machine::outputs(on);
+}
+
+Error manual(const Line& line, LineWriter&) {
+  bool on;
+  const Error e = on_off(line, &on);
+  return e != Error::kNone ? e : machine::manual(on);
 }
 
 }  // namespace
 
+// Configuration verbs live in config_command.cpp.
+Error get(const Line& line, LineWriter& out);
+Error set(const Line& line, LineWriter& out);
+Error save(const Line& line, LineWriter& out);
+Error defaults(const Line& line, LineWriter& out);
+
+namespace {
+
+typedef Error (*Handler)(const Line&, LineWriter&);
+struct Verb {
+  char name[9];
+  Handler handler;
+};
+const Verb kVerbs[] PROTO_FLASH_ATTR = {
+    {"INFO", info}, {"STATUS", status}, {"MOVE", move_abs}, {"MOVR", move_rel},
+    {"SPIN", spin}, {"STOP", stop},     {"ESTOP", estop},   {"CLEAR", clear},
+    {"HOME", home}, {"ZERO", zero},     {"OUT", outputs},   {"MANUAL", manual},
+    {"GET", get},   {"SET", set},       {"SAVE", save},     {"DEFAULTS", defaults},
+};
+
+void execute(const Line& line) {
+  if (line.has_seq && report::repeat_reply(line.seq)) return;  // a retransmission: not again
+  for (const Verb& entry : kVerbs) {
+    if (!line.word_is(FlashStr::of(entry.name))) continue;
+    Verb verb;
+    proto::flash_read(&verb, &entry, sizeof verb);
+    LineWriter& out = report::reply_ok(line.has_seq, line.seq);
+    const Error e = verb.handler(line, out);
+    if (e != Error::kNone) report::reply_error(line.has_seq, line.seq, e);
+    report::send_reply(line.has_seq, line.seq);
+    return;
+  }
+  report::reply_error(line.has_seq, line.seq, Error::kUnknownCommand);
+  report::send_reply(line.has_seq, line.seq);
+}
+
+}  // namespace
+
+void init() {
+  reader.reset();
+}
+
 void receive(char c) {
   switch (reader.feed(c)) {
-    case proto::FeedResult::kPending: break;
-    case proto::FeedResult::kLine: execute(reader.line()); break;
-    case proto::FeedResult::kError: report::error(false, 0, reader.error()); break;
+    case proto::FeedResult::kPending:
+      break;
+    case proto::FeedResult::kLine:
+      execute(reader.line());
+      break;
+    case proto::FeedResult::kError:
+      report::framing_error(reader.error());
+      break;
   }
+}
+
+void overflow() {
+  reader.reset();
+  report::framing_error(Error::kRxOverflow);
 }
 
 }  // namespace command

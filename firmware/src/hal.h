@@ -45,4 +45,11 @@ void restart();
 
 void set_led(bool on);
 
+// Holds off the interrupts that call into the core (step timer, UART receive) while the main
+// loop reads or changes what it shares with them; returns the state for irq_restore().
+// Host stand-ins that call the core from one thread may return 0 and do nothing.
+uint8_t irq_save();
+// Restores what irq_save() returned.
+void irq_restore(uint8_t saved);
+
 }  // namespace hal

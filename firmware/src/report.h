@@ -1,4 +1,5 @@
-// Everything the firmware sends: replies (`ok`, `err`) and asynchronous `@` events.
+// Everything the firmware sends: replies (`ok`, `err`), kept for a retransmitted command, and
+// asynchronous `@` events, which never share the reply's buffer.
 #pragma once
 
 #include "protocol/codes.h"
@@ -6,13 +7,29 @@
 
 namespace report {
 
-// Starts a reply or event line in the shared transmit line buffer.
-proto::LineWriter begin(proto::FlashStr word);
-// Checksums the line and hands it to the UART.
-void send(proto::LineWriter& line);
-// `@boot` banner: protocol and firmware version.
+// Forgets the stored reply (after reset).
+void init();
+// Starts an `ok` reply, with the command's sequence number when it had one.
+proto::LineWriter& reply_ok(bool has_seq, uint16_t seq);
+// Replaces the reply being built with `err [N<seq>] code=<n> msg=<text>`.
+proto::LineWriter& reply_error(bool has_seq, uint16_t seq, proto::Error e);
+// Sends the reply and keeps it as the answer to a retransmission of its sequence number.
+void send_reply(bool has_seq, uint16_t seq);
+// Sends the stored reply again when `seq` is the last answered one; false otherwise.
+bool repeat_reply(uint16_t seq);
+// A framing error: `err code=<n> msg=<text>` without sequence number, not stored.
+void framing_error(proto::Error e);
+
+// Starts an event line (`@boot`, `@done`, ...).
+proto::LineWriter& event(proto::FlashStr word);
+// Sends the event line.
+void send_event();
+
+// `@boot proto=1 fw=<version> caps=<list>`.
 void boot();
-// `err [N<seq>] E<code> <text>`.
-void error(bool has_seq, uint16_t seq, proto::Error e);
+// `@alarm code=<n> msg=<text>`.
+void alarm(proto::Alarm a);
+// The status fields shared by STATUS and `@status`: state, pos, deg, speed, alarm, out, homed.
+void status_fields(proto::LineWriter& line);
 
 }  // namespace report

@@ -23,7 +23,8 @@
 // Quadrature encoder A on D2 (INT0), B on D4 (PCINT20).
 #define ENC_A_BIT PD2
 #define ENC_B_BIT PD4
-// Home switch / platter index on D5 (PCINT21), e-stop on D6 (PCINT22): both active low with pull-ups.
+// Home switch / platter index on D5 (PCINT21), e-stop on D6 (PCINT22): both active low with
+// pull-ups.
 #define HOME_BIT PD5
 #define ESTOP_BIT PD6
 #define INPUT_PIN PIND

@@ -47,11 +47,13 @@ enum class State : uint8_t {
   kHoming = 4,    // seeking the home switch
   kManual = 5,    // speed from the potentiometer on A0
   kAlarm = 6,     // an alarm is latched; motion refused until CLEAR
+  kHold = 7,      // a feed hold (`!`) stopped the motion; `~` resumes it, STOP cancels it
 };
 
 // Real-time bytes: acted on as they arrive, outside the line buffer.
 constexpr char kRealtimeStatus = '?';
-constexpr char kRealtimeStop = '!';
+constexpr char kRealtimeStop = '!';    // feed hold: decelerate and pause the motion
+constexpr char kRealtimeResume = '~';  // cycle start: resume a held motion
 constexpr char kRealtimeReset = 0x18;  // Ctrl-X
 
 // Short machine-readable text of each code, as written on the wire.

@@ -6,7 +6,9 @@
 namespace proto {
 namespace {
 
-char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+char lower(char c) {
+  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
 
 int8_t hex_value(char c) {
   if (c >= '0' && c <= '9') return static_cast<int8_t>(c - '0');
@@ -40,9 +42,13 @@ bool text_equals(const char* text, uint8_t len, FlashStr name) {
   return flash_char(name, i) == '\0';
 }
 
-bool Field::key_is(FlashStr name) const { return text_equals(key, key_len, name); }
+bool Field::key_is(FlashStr name) const {
+  return text_equals(key, key_len, name);
+}
 
-bool Line::word_is(FlashStr name) const { return text_equals(word, word_len, name); }
+bool Line::word_is(FlashStr name) const {
+  return text_equals(word, word_len, name);
+}
 
 const Field* Line::find(FlashStr key) const {
   for (uint8_t i = 0; i < field_count; ++i) {
@@ -66,6 +72,12 @@ FeedResult LineReader::feed(char c) {
   }
   buffer_[length_++] = c;
   return FeedResult::kPending;
+}
+
+void LineReader::reset() {
+  length_ = 0;
+  overflow_ = false;
+  bad_character_ = false;
 }
 
 FeedResult LineReader::fail(Error e) {
@@ -198,7 +210,9 @@ LineWriter& LineWriter::seq(uint16_t seq) {
   return *this;
 }
 
-LineWriter& LineWriter::bare(FlashStr text) { return word(text); }
+LineWriter& LineWriter::bare(FlashStr text) {
+  return word(text);
+}
 
 LineWriter& LineWriter::field(FlashStr key, int32_t value) {
   put_key(key);

@@ -53,6 +53,8 @@ class LineReader {
   const Line& line() const { return line_; }
   // The reason after kError.
   Error error() const { return error_; }
+  // Drops a partly received line (after bytes were lost).
+  void reset();
 
  private:
   FeedResult finish();

@@ -36,6 +36,19 @@ inline char flash_char(FlashStr s, size_t i) {
 #endif
 }
 
+// Copies n bytes of a constant object that may live in program memory (tables) into RAM.
+inline void flash_read(void* dst, const void* src, size_t n) {
+  unsigned char* d = static_cast<unsigned char*>(dst);
+  const unsigned char* s = static_cast<const unsigned char*>(src);
+  for (size_t i = 0; i < n; ++i) {
+#if defined(__AVR__)
+    d[i] = pgm_read_byte(s + i);
+#else
+    d[i] = s[i];
+#endif
+  }
+}
+
 }  // namespace proto
 
 // A string literal as a FlashStr: PROTO_STR("pos").
