@@ -167,39 +167,43 @@ fs::path workspace_for(const fs::path& input, bool is_scan_folder,
   return *out;
 }
 
-int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err) {
-  try {
-    const scan::ScanInput input = open_with_angles(command.input, command.angles);
-    ReconstructOptions options;
-    options.workspace = workspace_for(command.input, input.is_scan_folder, command.out);
-    options.neighbours = command.neighbours;
-    options.masks = command.masks;
-    options.threads = command.threads;
-    options.colmap = command.colmap;
-    options.progress = [&out](const std::string& line) { out << line << std::endl; };
-    if (!command.uncalibrated) {
-      const fs::path path = command.calibration ? *command.calibration : default_calibration_path();
-      if (command.calibration || fs::exists(path)) {
-        if (!input.has_angles() && !command.calibration) {
-          out << "turntable calibration " << path.string()
-              << " not used: the images have no angles\n";
-        } else {
-          options.calibration = load_calibration(path);
-          out << "using turntable calibration " << path.string() << '\n';
-        }
+SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& out) {
+  SparseStage stage{open_with_angles(command.input, command.angles), {}, {}, {}};
+  const scan::ScanInput& input = stage.input;
+  ReconstructOptions options;
+  options.workspace = stage.workspace = workspace_for(command.input, input.is_scan_folder, command.out);
+  options.neighbours = command.neighbours;
+  options.masks = command.masks;
+  options.threads = command.threads;
+  options.colmap = command.colmap;
+  options.progress = [&out](const std::string& line) { out << line << std::endl; };
+  if (!command.uncalibrated) {
+    const fs::path path = command.calibration ? *command.calibration : default_calibration_path();
+    if (command.calibration || fs::exists(path)) {
+      if (!input.has_angles() && !command.calibration) {
+        out << "turntable calibration " << path.string() << " not used: the images have no angles\n";
+      } else {
+        options.calibration = load_calibration(path);
+        out << "using turntable calibration " << path.string() << '\n';
       }
     }
-    std::optional<std::vector<ReferenceView>> reference;
-    if (command.ground_truth) reference = read_reference_views(*command.ground_truth);
+  }
+  std::optional<std::vector<ReferenceView>> reference;
+  if (command.ground_truth) reference = read_reference_views(*command.ground_truth);
 
-    const ReconstructResult result = reconstruct(input, options);
-    const report::Metrics metrics =
-        report::compute_metrics(input, result, reference ? &*reference : nullptr);
-    report::write_metrics_json(metrics, options.workspace / "metrics.json");
+  stage.result = reconstruct(input, options);
+  stage.metrics = report::compute_metrics(input, stage.result, reference ? &*reference : nullptr);
+  report::write_metrics_json(stage.metrics, stage.workspace / "metrics.json");
+  return stage;
+}
+
+int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err) {
+  try {
+    const SparseStage stage = run_sparse_stage(command, out);
     out << '\n';
-    report::print_table(metrics, out);
-    out << "\nmodel: " << result.model_dir.string()
-        << "\nmetrics: " << (options.workspace / "metrics.json").string() << '\n';
+    report::print_table(stage.metrics, out);
+    out << "\nmodel: " << stage.result.model_dir.string()
+        << "\nmetrics: " << (stage.workspace / "metrics.json").string() << '\n';
     return 0;
   } catch (const std::exception& e) {
     err << "scanhost reconstruct: " << e.what() << '\n';

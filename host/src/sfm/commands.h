@@ -7,6 +7,10 @@
 #include <optional>
 #include <string>
 
+#include "report/metrics.h"
+#include "scan/scan_folder.h"
+#include "sfm/pipeline.h"
+
 namespace CLI {
 class App;
 }
@@ -33,6 +37,20 @@ struct CalibrateCommand {
   std::optional<std::filesystem::path> ground_truth;  // fit from these poses, not from a model
   std::optional<std::filesystem::path> calibration;   // where to store it
 };
+
+// What the sparse stage leaves for the stages after it (dense reconstruction): the input, the
+// workspace (<workspace>/sparse is the model, <workspace>/masks the masks) and the metrics, which
+// later stages extend and write again to <workspace>/metrics.json.
+struct SparseStage {
+  scan::ScanInput input;
+  std::filesystem::path workspace;
+  ReconstructResult result;
+  report::Metrics metrics;
+};
+
+// The sparse stage of `reconstruct`: progress lines on `out`, metrics.json written. Throws
+// ColmapError or std::runtime_error with a message for the user.
+SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& out);
 
 // Add `reconstruct` and `calibrate` to the command line; their callbacks set *exit_code.
 void add_reconstruct_command(CLI::App& app, int* exit_code);

@@ -93,28 +93,31 @@ DatabaseIds database_ids(const fs::path& database, const scan::ScanInput& input)
   return ids;
 }
 
-// The mapper's model with the most registered images, copied to `sparse`.
-Model pick_mapper_model(const fs::path& mapper_dir, const fs::path& sparse) {
-  std::optional<Model> best;
+// The folder of the mapper's model with the most registered images.
+fs::path pick_mapper_model(const fs::path& mapper_dir) {
+  size_t best_images = 0;
   fs::path best_dir;
   for (const fs::directory_entry& entry : fs::directory_iterator(mapper_dir)) {
     if (!entry.is_directory() || !has_binary_model(entry.path())) continue;
-    Model model = read_binary_model(entry.path());
-    if (!best || model.images.size() > best->images.size()) {
-      best = std::move(model);
+    const size_t images = read_binary_model(entry.path()).images.size();
+    if (images > best_images) {
+      best_images = images;
       best_dir = entry.path();
     }
   }
-  if (!best || best->images.empty()) {
+  if (best_images == 0) {
     throw std::runtime_error(
         "the mapper built no model (no good initial image pair: too little texture?). Calibrate "
         "the turntable (scanhost calibrate) so that poses come from the commanded angles");
   }
-  fs::create_directories(sparse);
+  return best_dir;
+}
+
+void copy_model(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
   for (const char* file : {"cameras.bin", "images.bin", "points3D.bin"}) {
-    fs::copy_file(best_dir / file, sparse / file, fs::copy_options::overwrite_existing);
+    fs::copy_file(from / file, to / file, fs::copy_options::overwrite_existing);
   }
-  return *best;
 }
 
 }  // namespace
@@ -247,7 +250,19 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
     if (known_camera) map_args = concat(map_args, fixed_intrinsics_flags("Mapper.ba_"));
     fs::create_directories(ws / "mapper");
     colmap.run("mapping", "mapper", map_args);
-    result.model = pick_mapper_model(ws / "mapper", result.model_dir);
+    const fs::path best = pick_mapper_model(ws / "mapper");
+    if (known_camera) {
+      copy_model(best, result.model_dir);
+    } else {
+      // COLMAP's mapper keeps the principal point at the image centre; a real one is often
+      // pixels away, which tilts every camera by as much (0.7° on Middlebury's temple). A last
+      // bundle adjustment that frees it removes that error.
+      fs::create_directories(result.model_dir);
+      colmap.run("refinement", "bundle_adjuster",
+                 {"--input_path", best.string(), "--output_path", result.model_dir.string(),
+                  "--BundleAdjustment.refine_principal_point", "1"});
+    }
+    result.model = read_binary_model(result.model_dir);
   }
   result.stages = colmap.timings();
   return result;

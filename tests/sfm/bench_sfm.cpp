@@ -1,0 +1,123 @@
+// bench-sfm: the sparse stage against plain COLMAP (feature_extractor, exhaustive_matcher, mapper:
+// no masks, no pair list, no turntable) on the same images, in one run. Prints name=value lines:
+// wall time, registered images and mean reprojection error of both, and the wall-time ratio.
+//
+//   bench_sfm IMAGE_DIR ANGLE_LIST [REFERENCE_PAR_TXT] [NAME]
+// With a reference file, the turntable calibration comes from it and a calibrated run is timed
+// too (the case where the incremental mapper cannot start, as on dinoSparseRing).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "report/metrics.h"
+#include "scan/angle_list.h"
+#include "sfm/colmap_runner.h"
+#include "sfm/commands.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Plain COLMAP on the folder; the largest model's figures, or zeros when the mapper built none.
+report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, double* seconds) {
+  fs::remove_all(ws);
+  fs::create_directories(ws / "mapper");
+  const std::string db = (ws / "database.db").string(), images = input.image_dir.string();
+  sfm::ColmapRunner colmap(ws / "logs", {});
+  const auto start = std::chrono::steady_clock::now();
+  colmap.run("features", "feature_extractor",
+             {"--database_path", db, "--image_path", images, "--ImageReader.single_camera", "1",
+              "--SiftExtraction.use_gpu", "0", "--SiftExtraction.num_threads", "2"});
+  colmap.run("matching", "exhaustive_matcher",
+             {"--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads",
+              "2"});
+  try {
+    colmap.run("mapping", "mapper",
+               {"--database_path", db, "--image_path", images, "--output_path",
+                (ws / "mapper").string(), "--Mapper.num_threads", "2"});
+  } catch (const sfm::ColmapError&) {
+    // A mapper that finds no initial pair is a result of the baseline: nothing registered.
+  }
+  *seconds = seconds_since(start);
+  sfm::ReconstructResult result;
+  for (const fs::directory_entry& entry : fs::directory_iterator(ws / "mapper")) {
+    if (!sfm::has_binary_model(entry.path())) continue;
+    sfm::Model model = sfm::read_binary_model(entry.path());
+    if (model.images.size() > result.model.images.size()) result.model = std::move(model);
+  }
+  result.stages = colmap.timings();
+  return report::compute_metrics(input, result);
+}
+
+// The sparse stage of `scanhost reconstruct`, timed from the outside.
+report::Metrics ours(sfm::ReconstructCommand command, double* seconds) {
+  std::ostringstream progress;
+  const auto start = std::chrono::steady_clock::now();
+  const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
+  *seconds = seconds_since(start);
+  return stage.metrics;
+}
+
+void print(const std::string& prefix, const report::Metrics& m, double seconds) {
+  std::cout << prefix << "_seconds=" << seconds << '\n'
+            << prefix << "_registered=" << m.registered << '\n'
+            << prefix << "_points=" << m.points << '\n'
+            << prefix << "_reprojection_px=" << m.mean_reprojection_error_px << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::cerr << "usage: bench_sfm IMAGE_DIR ANGLE_LIST [REFERENCE_PAR_TXT] [NAME]\n";
+    return 2;
+  }
+  try {
+    const fs::path ws = fs::temp_directory_path() / ("bench-sfm-" + std::to_string(getpid()));
+    sfm::ReconstructCommand command;
+    command.input = argv[1];
+    command.angles = fs::path(argv[2]);
+    command.out = ws / "ours";
+    command.uncalibrated = true;
+    const std::string name = argc > 4 ? argv[4] : fs::path(argv[1]).filename().string();
+    scan::ScanInput input = scan::open_input(command.input);
+    scan::apply_angles(input, scan::read_angle_list(*command.angles));
+    std::cout << "set=" << name << "\nimages=" << input.shots.size() << '\n';
+
+    double plain_s = 0, ours_s = 0;
+    const report::Metrics plain = plain_colmap(input, ws / "plain", &plain_s);
+    print("colmap_exhaustive", plain, plain_s);
+    const report::Metrics turntable = ours(command, &ours_s);
+    print("scanhost_incremental", turntable, ours_s);
+    std::cout << "speedup_incremental=" << plain_s / ours_s << '\n';
+
+    if (argc > 3) {
+      sfm::CalibrateCommand calibrate;
+      calibrate.input = command.input;
+      calibrate.angles = command.angles;
+      calibrate.ground_truth = fs::path(argv[3]);
+      calibrate.calibration = ws / "calibration.json";
+      std::ostringstream out, err;
+      if (sfm::run_calibrate(calibrate, out, err) != 0) throw std::runtime_error(err.str());
+      command.uncalibrated = false;
+      command.calibration = calibrate.calibration;
+      command.out = ws / "calibrated";
+      double calibrated_s = 0;
+      const report::Metrics calibrated = ours(command, &calibrated_s);
+      print("scanhost_calibrated", calibrated, calibrated_s);
+      std::cout << "speedup_calibrated=" << plain_s / calibrated_s << '\n';
+    }
+    fs::remove_all(ws);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_sfm: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,120 @@
+// The sparse stage on real data, Middlebury's templeSparseRing and dinoSparseRing (16 views each,
+// reference poses in *_par.txt), judged after a similarity alignment to the reference: plain COLMAP
+// registers 13/16 temple views and 0/16 dino views.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "sfm/commands.h"
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Set {
+  fs::path images, angles, reference;
+};
+
+Set middlebury_set(const std::string& name, const std::string& prefix) {
+  const fs::path dir = sfm_test::middlebury(name);
+  return {dir, dir / (prefix + "_ang.txt"), dir / (prefix + "_par.txt")};
+}
+
+sfm::ReconstructCommand command_for(const Set& set, const fs::path& out) {
+  sfm::ReconstructCommand command;
+  command.input = set.images;
+  command.out = out;
+  command.angles = set.angles;
+  command.ground_truth = set.reference;
+  command.threads = 2;
+  return command;
+}
+
+// The bounds: camera positions within 1 % of the ring radius, rotations within 0.5°.
+void expect_close_to_reference(const report::Metrics& m) {
+  ASSERT_TRUE(m.reference.has_value());
+  EXPECT_EQ(m.reference->compared, m.registered);
+  EXPECT_LE(m.reference->max_position_error_ratio, 0.01);
+  EXPECT_LE(m.reference->max_rotation_error_deg, 0.5);
+  EXPECT_LT(m.mean_reprojection_error_px, 1.0);
+}
+
+std::string table(const report::Metrics& m) {
+  std::ostringstream text;
+  report::print_table(m, text);
+  return text.str();
+}
+
+TEST(Middlebury, TempleUncalibratedThenCalibratedFromItsOwnRun) {
+  SFM_REQUIRE_COLMAP();
+  const Set temple = middlebury_set("templeSparseRing", "templeSR");
+  SFM_REQUIRE_DATA(temple.images);
+  sfm_test::TempDir dir("sfm-temple");
+  std::ostringstream progress;
+
+  sfm::ReconstructCommand uncalibrated = command_for(temple, dir.path() / "uncalibrated");
+  uncalibrated.uncalibrated = true;
+  const sfm::SparseStage first = sfm::run_sparse_stage(uncalibrated, progress);
+  EXPECT_EQ(first.metrics.mode, "incremental");
+  EXPECT_GE(first.metrics.registered, 14) << table(first.metrics);
+  expect_close_to_reference(first.metrics);
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/metrics.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/masks/templeSR0001.png.png"));
+  EXPECT_NE(progress.str().find("mapping: done"), std::string::npos) << progress.str();
+
+  sfm::CalibrateCommand calibrate;
+  calibrate.input = temple.images;
+  calibrate.out = dir.path() / "uncalibrated";
+  calibrate.angles = temple.angles;
+  calibrate.calibration = dir.path() / "turntable-calibration.json";
+  std::ostringstream out, err;
+  ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("ring radius"), std::string::npos) << out.str();
+
+  sfm::ReconstructCommand calibrated = command_for(temple, dir.path() / "calibrated");
+  calibrated.calibration = *calibrate.calibration;
+  const sfm::SparseStage second = sfm::run_sparse_stage(calibrated, progress);
+  EXPECT_EQ(second.metrics.mode, "calibrated");
+  EXPECT_EQ(second.metrics.registered, 16) << table(second.metrics);
+  expect_close_to_reference(second.metrics);
+}
+
+TEST(Middlebury, DinoCalibratedFromItsReferencePoses) {
+  SFM_REQUIRE_COLMAP();
+  const Set dino = middlebury_set("dinoSparseRing", "dinoSR");
+  SFM_REQUIRE_DATA(dino.images);
+  sfm_test::TempDir dir("sfm-dino");
+
+  sfm::CalibrateCommand calibrate;
+  calibrate.input = dino.images;
+  calibrate.angles = dino.angles;
+  calibrate.ground_truth = dino.reference;
+  calibrate.calibration = dir.path() / "turntable-calibration.json";
+  std::ostringstream out, err;
+  ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
+
+  sfm::ReconstructCommand command = command_for(dino, dir.path() / "reconstruction");
+  command.calibration = *calibrate.calibration;
+  std::ostringstream progress;
+  const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
+  EXPECT_EQ(stage.metrics.mode, "calibrated");
+  EXPECT_EQ(stage.metrics.registered, 16) << table(stage.metrics);
+  EXPECT_GT(stage.metrics.points, 100u);
+  expect_close_to_reference(stage.metrics);
+}
+
+TEST(Middlebury, PlainFolderWithoutOutIsRefused) {
+  const Set temple = middlebury_set("templeSparseRing", "templeSR");
+  SFM_REQUIRE_DATA(temple.images);
+  sfm::ReconstructCommand command;
+  command.input = temple.images;
+  std::ostringstream out, err;
+  EXPECT_EQ(sfm::run_reconstruct(command, out, err), 1);
+  EXPECT_NE(err.str().find("give --out"), std::string::npos) << err.str();
+  command.out = temple.images / "reconstruction";
+  EXPECT_EQ(sfm::run_reconstruct(command, out, err), 1);
+  EXPECT_NE(err.str().find("inside the image folder"), std::string::npos) << err.str();
+}
+
+}  // namespace

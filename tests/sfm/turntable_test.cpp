@@ -1,0 +1,187 @@
+// Turntable geometry without COLMAP: pair lists, angle lists, scan folders, the ring fit and the
+// turntable calibration (fitted from synthetic poses, stored, reloaded, used to pose again).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+
+#include "scan/angle_list.h"
+#include "scan/scan_folder.h"
+#include "sfm/alignment.h"
+#include "sfm/pairs.h"
+#include "sfm/ring_fit.h"
+#include "sfm/turntable_calibration.h"
+#include "test_support.h"
+
+namespace {
+
+using sfm::IndexPair;
+
+TEST(TurntablePairs, NeighboursOnEachSideAndTheLoopCloses) {
+  const std::vector<IndexPair> pairs = sfm::turntable_pairs(sfm::evenly_spaced_angles(8), 2);
+  const std::set<IndexPair> got(pairs.begin(), pairs.end());
+  EXPECT_EQ(pairs.size(), 16u);  // 8 shots x 2 steps, each pair once
+  EXPECT_EQ(got.size(), pairs.size());
+  EXPECT_TRUE(got.count({0, 1}) && got.count({0, 2}) && got.count({5, 7}));
+  EXPECT_TRUE(got.count({0, 7}) && got.count({0, 6}) && got.count({1, 7}));  // loop closure
+  EXPECT_FALSE(got.count({0, 3}));
+  EXPECT_FALSE(got.count({0, 4}));
+}
+
+TEST(TurntablePairs, FollowRingOrderNotCaptureOrder) {
+  // Shots taken out of order (Middlebury's rings): neighbours are by angle.
+  const std::vector<double> angles = {0, 180, 90, 270, 45};
+  const std::vector<IndexPair> pairs = sfm::turntable_pairs(angles, 1);
+  const std::set<IndexPair> got(pairs.begin(), pairs.end());
+  const std::set<IndexPair> want = {{0, 4}, {2, 4}, {1, 2}, {1, 3}, {0, 3}};
+  EXPECT_EQ(got, want);
+}
+
+TEST(TurntablePairs, InitialPairIsWellApartAndNotDegenerate) {
+  const std::vector<double> angles = {0, 10, 30, 50};
+  std::map<IndexPair, sfm::VerifiedPair> verified;
+  verified[{0, 1}] = {900, 2};  // too close in angle
+  verified[{0, 2}] = {400, 2};
+  verified[{1, 3}] = {500, 4};  // planar: no depth
+  verified[{1, 2}] = {300, 2};
+  const auto chosen = sfm::choose_initial_pair(angles, verified, 15, 60);
+  ASSERT_TRUE(chosen.has_value());
+  EXPECT_EQ(*chosen, IndexPair(0, 2));
+  EXPECT_FALSE(sfm::choose_initial_pair(angles, verified, 100, 120).has_value());
+}
+
+TEST(AngleList, ReadsBothFormsAndRejectsBadLines) {
+  const auto entries = scan::parse_angle_list(
+      "# name angle\na.jpg 12.5\nb.jpg,30\n-14.5 22.5 c.png\n10 90 d.png\n", "list");
+  ASSERT_EQ(entries.size(), 4u);
+  EXPECT_EQ(entries[0].name, "a.jpg");
+  EXPECT_DOUBLE_EQ(entries[0].angle_deg, 12.5);
+  EXPECT_DOUBLE_EQ(entries[1].angle_deg, 30);
+  EXPECT_DOUBLE_EQ(entries[2].angle_deg, 22.5);
+  EXPECT_FALSE(entries[2].upside_down);
+  EXPECT_DOUBLE_EQ(entries[3].angle_deg, 270);  // positive latitude: lon + 180, upside down
+  EXPECT_TRUE(entries[3].upside_down);
+  EXPECT_THROW(scan::parse_angle_list("a.jpg twelve\n", "list"), std::runtime_error);
+  EXPECT_THROW(scan::parse_angle_list("a.jpg 1\na.jpg 2\n", "list"), std::runtime_error);
+  EXPECT_THROW(scan::parse_angle_list("# nothing\n", "list"), std::runtime_error);
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+}
+
+TEST(ScanFolder, ReadsManifestJournalAndBackground) {
+  sfm_test::TempDir dir("sfm-scan-folder");
+  const auto& root = dir.path();
+  write_file(root / "scan.json",
+             R"({"format": 1, "images": 2, "camera": {"model": "PINHOLE", "width": 64,
+                 "height": 48, "fx": 70, "fy": 71, "cx": 32, "cy": 24}})");
+  write_file(root / "journal.jsonl",
+             "{\"index\": 0, \"file\": \"images/0000.jpg\", \"commanded_deg\": 0.0, "
+             "\"reported_deg\": 0.05}\n\n"
+             "{\"index\": 1, \"file\": \"images/0001.jpg\", \"commanded_deg\": 180.0}\n");
+  write_file(root / "images/0000.jpg", "x");
+  write_file(root / "images/0001.jpg", "x");
+  write_file(root / "background.jpg", "x");
+  const scan::ScanInput input = scan::open_input(root);
+  EXPECT_TRUE(input.is_scan_folder);
+  ASSERT_EQ(input.shots.size(), 2u);
+  EXPECT_EQ(input.shots[1].name, "images/0001.jpg");
+  EXPECT_EQ(*input.shots[1].commanded_deg, 180.0);
+  EXPECT_EQ(*input.shots[0].reported_deg, 0.05);
+  EXPECT_TRUE(input.has_angles());
+  ASSERT_TRUE(input.camera.has_value());
+  EXPECT_EQ(input.camera->fy, 71);
+  EXPECT_EQ(input.background, root / "background.jpg");
+
+  write_file(root / "journal.jsonl", "{\"index\": 0, \"file\": \"../elsewhere.jpg\"}\n");
+  EXPECT_THROW(scan::open_input(root), std::runtime_error);
+  write_file(root / "journal.jsonl", "{\"index\": 0, \"file\": \"images/0009.jpg\"}\n");
+  try {
+    scan::open_input(root);
+    FAIL() << "a missing image was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("0009.jpg is missing"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScanFolder, PlainFolderTakesAnglesFromAList) {
+  sfm_test::TempDir dir("sfm-plain-folder");
+  for (const char* name : {"b.png", "a.png", "notes.txt"}) write_file(dir.path() / name, "x");
+  scan::ScanInput input = scan::open_input(dir.path());
+  EXPECT_FALSE(input.is_scan_folder);
+  ASSERT_EQ(input.shots.size(), 2u);
+  EXPECT_EQ(input.shots[0].name, "a.png");
+  EXPECT_FALSE(input.has_angles());
+  scan::apply_angles(input, scan::parse_angle_list("a.png 0\nb.png 90\n", "list"));
+  EXPECT_TRUE(input.has_angles());
+  EXPECT_THROW(scan::apply_angles(input, scan::parse_angle_list("a.png 0\n", "l")),
+               std::runtime_error);
+}
+
+// Poses of a camera on a tilted ring looking at the origin, turning by -angle (object turns +).
+std::vector<sfm::Pose> ring_poses(const std::vector<double>& angles, double radius, double height) {
+  const Eigen::Matrix3d tilt =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+  const Eigen::Vector3d offset(0.4, -0.2, 1.0);
+  std::vector<sfm::Pose> poses;
+  for (double a : angles) {
+    const double r = a * M_PI / 180;
+    const Eigen::Vector3d c(radius * std::cos(-r), radius * std::sin(-r), height);
+    const Eigen::Vector3d z = (-c).normalized();
+    const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Matrix3d rotation;  // rows: camera axes in the world
+    rotation.row(0) = x;
+    rotation.row(1) = z.cross(x);
+    rotation.row(2) = z;
+    poses.push_back(sfm::Pose::from_center(rotation * tilt.transpose(), tilt * c + offset));
+  }
+  return poses;
+}
+
+TEST(RingFit, RecoversRadiusDirectionAndAngleErrors) {
+  const std::vector<double> angles = {0, 22.5, 70, 130, 200, 250, 300};
+  std::vector<Eigen::Vector3d> centers;
+  for (const sfm::Pose& p : ring_poses(angles, 5.0, 1.0)) centers.push_back(p.center());
+  std::vector<double> commanded = angles;
+  commanded[3] += 0.5;  // one shot commanded half a degree off
+  const sfm::RingFit fit = sfm::fit_ring(centers, commanded);
+  EXPECT_NEAR(fit.radius, 5.0, 1e-9);
+  EXPECT_LT(fit.rms_residual, 1e-9);
+  EXPECT_EQ(fit.angle_sign, -1);
+  EXPECT_NEAR(fit.max_abs_angle_error_deg, 0.5 * 6 / 7, 1e-6);  // offset absorbs 1/7 of it
+  EXPECT_THROW(sfm::fit_ring({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}), std::invalid_argument);
+}
+
+TEST(TurntableCalibration, PosesFromAnglesMatchTheRingItWasFittedFrom) {
+  const std::vector<double> angles = {0, 40, 95, 150, 210, 260, 320};
+  const std::vector<sfm::Pose> truth = ring_poses(angles, 5.0, 1.5);
+  scan::CameraIntrinsics camera;
+  camera.width = 640;
+  camera.height = 480;
+  camera.fx = camera.fy = 800;
+  camera.cx = 320;
+  camera.cy = 240;
+  const sfm::TurntableCalibration cal = sfm::calibrate_turntable(
+      truth, angles, std::vector<bool>(angles.size(), false), {0.4, -0.2, 1.0}, camera, "synthetic");
+  EXPECT_NEAR(cal.radius, 5.0, 1e-9);
+  EXPECT_NEAR(cal.height, 1.5, 1e-9);
+
+  sfm_test::TempDir dir("sfm-calibration");
+  sfm::save_calibration(cal, dir.path() / "cal.json");
+  const sfm::TurntableCalibration loaded = sfm::load_calibration(dir.path() / "cal.json");
+  // Poses at new angles, compared with the truth after a similarity (the frames differ).
+  const std::vector<double> fresh = {10, 77, 133, 181, 243, 299, 351};
+  std::vector<sfm::Pose> posed;
+  for (double a : fresh) posed.push_back(loaded.pose_at(a));
+  const sfm::PoseErrors errors = sfm::compare_poses(posed, ring_poses(fresh, 5.0, 1.5));
+  EXPECT_NEAR(errors.alignment.scale, 1.0, 1e-9);
+  EXPECT_LT(errors.max_position_error, 1e-9);
+  EXPECT_LT(errors.max_rotation_error_deg, 1e-6);
+
+  std::ofstream(dir.path() / "bad.json") << R"({"format": 1, "camera": {}})";
+  EXPECT_THROW(sfm::load_calibration(dir.path() / "bad.json"), std::runtime_error);
+}
+
+}  // namespace
