@@ -91,6 +91,8 @@ bracket_plate_w = 56;
 bracket_leg_w = 8;
 bracket_slot_travel = 3;    // radial adjustment of the gear mesh, each way
 bracket_tab_l = 24;         // tab screwed to the base plate
+bracket_window_l = 30;      // cable windows in both side walls (motor connector, encoder)
+bracket_window_top = 10;    // wall left under the motor plate above the windows
 
 // --- NEMA 17 stepper ----------------------------------------------------------------------------
 nema17_body = 42.3;
@@ -117,6 +119,8 @@ stepper_pinion_hub_h = 7;
 dc_pinion_hub_h = 4;
 pinion_hub_d = 2 * pinion_pitch_r - 2;
 pinion_bore_clearance = 0.15;
+stepper_plate_top = gear_z - stepper_pinion_hub_h - 1;  // motor plate's top: 1 mm under the pinion
+dc_plate_top = gear_z - dc_pinion_hub_h - 1;
 
 // --- home flag and switch (SS-5GL class roller-lever microswitch) ---------------------------------
 flag_radius = 50;           // where the flag hangs under the platter gear web

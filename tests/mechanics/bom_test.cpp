@@ -13,10 +13,12 @@
 
 namespace {
 
-const std::vector<std::string> kColumns = {"option", "category", "part", "quantity",
+const std::vector<std::string> kColumns = {"option",        "category",       "part", "quantity",
                                            "specification", "unit_price_eur", "scad"};
 
-mechanics::CsvTable bom() { return mechanics::read_csv(BOM_CSV, kColumns); }
+mechanics::CsvTable bom() {
+  return mechanics::read_csv(BOM_CSV, kColumns);
+}
 
 // Rows that a builder of `option` ("stepper" or "dc") buys or prints.
 std::vector<std::map<std::string, std::string>> rows_for(const std::string& option) {
@@ -36,9 +38,11 @@ TEST(Bom, EveryRowIsWellFormed) {
     const std::string& part = row.at("part");
     EXPECT_FALSE(part.empty());
     EXPECT_TRUE(options.count(row.at("option"))) << part << ": option " << row.at("option");
-    EXPECT_TRUE(categories.count(row.at("category"))) << part << ": category " << row.at("category");
+    EXPECT_TRUE(categories.count(row.at("category")))
+        << part << ": category " << row.at("category");
     EXPECT_TRUE(std::regex_match(row.at("quantity"), std::regex("[1-9][0-9]*"))) << part;
-    EXPECT_TRUE(std::regex_match(row.at("unit_price_eur"), std::regex("[0-9]+\\.[0-9]{2}"))) << part;
+    EXPECT_TRUE(std::regex_match(row.at("unit_price_eur"), std::regex("[0-9]+\\.[0-9]{2}")))
+        << part;
     EXPECT_FALSE(row.at("specification").empty()) << part;
     EXPECT_EQ(row.at("category") == "printed", !row.at("scad").empty())
         << part << ": printed parts, and only they, name their SCAD file";
@@ -71,15 +75,18 @@ TEST(Bom, PrintedPartsAreExactlyTheScadParts) {
     const std::string& scad = row.at("scad");
     if (scad.empty()) continue;
     EXPECT_TRUE(listed.insert(scad).second) << scad << " is listed twice";
-    EXPECT_TRUE(files.count(scad)) << "the BOM's " << scad << " has no scad/parts/" << scad << ".scad";
+    EXPECT_TRUE(files.count(scad))
+        << "the BOM's " << scad << " has no scad/parts/" << scad << ".scad";
     // A motor-specific part belongs to that motor's option only.
     for (const std::string option : {"stepper", "dc"}) {
-      if (scad.size() > option.size() && scad.compare(scad.size() - option.size(), option.size(), option) == 0) {
+      if (scad.size() > option.size() &&
+          scad.compare(scad.size() - option.size(), option.size(), option) == 0) {
         EXPECT_EQ(row.at("option"), option) << scad;
       }
     }
   }
-  for (const std::string& f : files) EXPECT_TRUE(listed.count(f)) << "scad/parts/" << f << ".scad is not in the BOM";
+  for (const std::string& f : files)
+    EXPECT_TRUE(listed.count(f)) << "scad/parts/" << f << ".scad is not in the BOM";
 }
 
 TEST(Bom, PlatterSectorCountMatchesTheParameters) {

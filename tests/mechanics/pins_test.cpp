@@ -31,7 +31,8 @@ std::map<std::string, std::string> defines(const std::string& text) {
   std::map<std::string, std::string> out;
   const std::regex line(R"(^[ \t]*#define[ \t]+(\w+)[ \t]+([^\n]*?)[ \t]*(//[^\n]*)?$)",
                         std::regex::multiline);
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), line); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), line); it != std::sregex_iterator();
+       ++it) {
     out[(*it)[1]] = (*it)[2];
   }
   return out;
@@ -58,7 +59,8 @@ class PinsTest : public ::testing::Test {
     const std::string header = read_file(CPU_MAP_H);
     ASSERT_FALSE(header.empty()) << "cannot read " << CPU_MAP_H;
     map_ = defines(header);
-    table_ = mechanics::read_csv(PINS_CSV, {"signal", "uno_pin", "avr_pin", "firmware_macro", "to", "option"});
+    table_ = mechanics::read_csv(
+        PINS_CSV, {"signal", "uno_pin", "avr_pin", "firmware_macro", "to", "option"});
   }
 
   // The pin that a firmware_macro cell names: NAME_BIT (Pxn), POT_ADC_CHANNEL (ADCn = PCn) or
@@ -66,7 +68,8 @@ class PinsTest : public ::testing::Test {
   Pin resolve(const std::string& ref) const {
     std::smatch m;
     if (std::regex_match(ref, m, std::regex(R"((\w+)_SHIFT\+([0-9]))"))) {
-      const Pin port = parse_avr_pin("P" + std::string(value(m[1].str() + "_PORT")).substr(4) + "0");
+      const Pin port =
+          parse_avr_pin("P" + std::string(value(m[1].str() + "_PORT")).substr(4) + "0");
       return {port.port, std::stoi(value(m[1].str() + "_SHIFT")) + std::stoi(m[2])};
     }
     if (ref == "POT_ADC_CHANNEL") return {'C', std::stoi(value(ref))};
@@ -88,10 +91,12 @@ TEST_F(PinsTest, EveryFirmwareMacroInTheTableNamesTheTablesPin) {
     const std::string& ref = row.at("firmware_macro");
     if (ref.empty()) continue;
     const Pin want = parse_avr_pin(row.at("avr_pin"));
-    ASSERT_NE(want.port, 0) << row.at("signal") << ": avr_pin '" << row.at("avr_pin") << "' is not Pxn";
+    ASSERT_NE(want.port, 0) << row.at("signal") << ": avr_pin '" << row.at("avr_pin")
+                            << "' is not Pxn";
     const Pin got = resolve(ref);
-    EXPECT_TRUE(got == want) << row.at("signal") << ": pins.csv says " << row.at("avr_pin") << ", cpu_map.h's "
-                             << ref << " is P" << (got.port ? got.port : '?') << got.bit;
+    EXPECT_TRUE(got == want) << row.at("signal") << ": pins.csv says " << row.at("avr_pin")
+                             << ", cpu_map.h's " << ref << " is P" << (got.port ? got.port : '?')
+                             << got.bit;
     ++checked;
   }
   EXPECT_GE(checked, 11);
@@ -112,13 +117,16 @@ TEST_F(PinsTest, EveryPinOfThePinMapIsInTheTable) {
     }
   }
   ASSERT_GE(wanted.size(), 11u) << "cpu_map.h no longer looks like a pin map";
-  for (const std::string& name : wanted) EXPECT_TRUE(refs.count(name)) << name << " is missing from pins.csv";
+  for (const std::string& name : wanted)
+    EXPECT_TRUE(refs.count(name)) << name << " is missing from pins.csv";
 }
 
 TEST_F(PinsTest, DirectionAndPortRegistersMatchTheirPins) {
   for (const auto& [name, val] : map_) {
     std::smatch m;
-    if (!std::regex_match(name, m, std::regex("(\\w+)_(DDR|PORT)")) || !std::regex_match(val, std::regex("(DDR|PORT)[BCD]"))) continue;
+    if (!std::regex_match(name, m, std::regex("(\\w+)_(DDR|PORT)")) ||
+        !std::regex_match(val, std::regex("(DDR|PORT)[BCD]")))
+      continue;
     const std::string bit = m[1].str() + "_BIT";
     const std::string shift = m[1].str() + "_SHIFT";
     const char port = val.back();
@@ -135,7 +143,8 @@ TEST_F(PinsTest, UnoPinNamesMatchTheChipPinsAndNoPinIsWiredTwice) {
   std::set<std::string> used;
   for (const auto& row : table_.rows) {
     const std::string& option = row.at("option");
-    EXPECT_TRUE(option == "both" || option == "stepper" || option == "dc") << row.at("signal") << ": option " << option;
+    EXPECT_TRUE(option == "both" || option == "stepper" || option == "dc")
+        << row.at("signal") << ": option " << option;
     if (row.at("avr_pin").empty()) continue;
     EXPECT_EQ(row.at("uno_pin"), uno_name(parse_avr_pin(row.at("avr_pin")))) << row.at("signal");
     EXPECT_TRUE(used.insert(row.at("uno_pin")).second) << row.at("uno_pin") << " is wired twice";

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.add_option("stl", stl, "STL file")->required()->check(CLI::ExistingFile);
   app.add_option("--bed", bed, "print bed side, mm (x and y)");
   app.add_option("--max-height", max_height, "printer's build height, mm");
-  app.add_option("--profile", profile_path, "machine profile with the gear teeth")->check(CLI::ExistingFile);
+  app.add_option("--profile", profile_path, "machine profile with the gear teeth")
+      ->check(CLI::ExistingFile);
   app.add_option("--gear", gear, "which gear of the profile this part is")
       ->check(CLI::IsMember({"motor", "platter"}));
   app.add_option("--tip-band", tip_band, "radial band below the tips where teeth are counted, mm");
@@ -27,7 +28,8 @@ int main(int argc, char** argv) {
     const mechanics::Mesh mesh = mechanics::read_stl(stl);
     const mechanics::ManifoldReport report = mechanics::check_manifold(mesh);
     const mechanics::Box box = mechanics::bounding_box(mesh);
-    const double size[3] = {box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2]};
+    const double size[3] = {box.max[0] - box.min[0], box.max[1] - box.min[1],
+                            box.max[2] - box.min[2]};
     std::cout << stl << ": triangles=" << mesh.triangles.size() << ' ' << report.summary()
               << " size=" << size[0] << 'x' << size[1] << 'x' << size[2] << '\n';
     bool ok = true;

@@ -56,7 +56,8 @@ std::vector<Vec3> read_binary(const std::filesystem::path& path, const std::stri
   if (data.size() < 84) fail(path, "too short for a binary STL");
   uint32_t count;
   std::memcpy(&count, data.data() + 80, 4);
-  if (data.size() != 84 + uint64_t{count} * 50) fail(path, "binary STL size does not match its facet count");
+  if (data.size() != 84 + uint64_t{count} * 50)
+    fail(path, "binary STL size does not match its facet count");
   std::vector<Vec3> corners;
   for (uint32_t f = 0; f < count; ++f) {
     for (int c = 0; c < 3; ++c) {
@@ -92,8 +93,8 @@ Mesh read_stl(const std::filesystem::path& path) {
 void add_triangle(Mesh* mesh, const Vec3& a, const Vec3& b, const Vec3& c) {
   std::map<Vec3, size_t> index;
   for (size_t i = 0; i < mesh->vertices.size(); ++i) index.emplace(mesh->vertices[i], i);
-  mesh->triangles.push_back(
-      {vertex_index(mesh, &index, a), vertex_index(mesh, &index, b), vertex_index(mesh, &index, c)});
+  mesh->triangles.push_back({vertex_index(mesh, &index, a), vertex_index(mesh, &index, b),
+                             vertex_index(mesh, &index, c)});
 }
 
 std::string ManifoldReport::summary() const {
@@ -117,7 +118,8 @@ ManifoldReport check_manifold(const Mesh& mesh) {
     const Vec3& b = mesh.vertices[t[1]];
     const Vec3& c = mesh.vertices[t[2]];
     report.volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                      a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+                      a[2] * (b[0] * c[1] - b[1] * c[0])) /
+                     6.0;
   }
   for (const auto& [edge, uses] : half_edges) {
     if (uses > 1) ++report.overused_edges;
@@ -153,7 +155,8 @@ int count_teeth(const Mesh& mesh, double tip_band) {
   }
   // The gaps between teeth are the widest; those across one tooth's tip are much narrower.
   const double threshold = 0.5 * *std::max_element(gaps.begin(), gaps.end());
-  return static_cast<int>(std::count_if(gaps.begin(), gaps.end(), [&](double g) { return g > threshold; }));
+  return static_cast<int>(
+      std::count_if(gaps.begin(), gaps.end(), [&](double g) { return g > threshold; }));
 }
 
 }  // namespace mechanics

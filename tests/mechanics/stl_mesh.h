@@ -13,7 +13,7 @@ namespace mechanics {
 using Vec3 = std::array<double, 3>;
 
 struct Mesh {
-  std::vector<Vec3> vertices;                   // welded: exactly equal coordinates are one vertex
+  std::vector<Vec3> vertices;                    // welded: exactly equal coordinates are one vertex
   std::vector<std::array<size_t, 3>> triangles;  // counter-clockwise seen from outside
 };
 
@@ -24,10 +24,10 @@ Mesh read_stl(const std::filesystem::path& path);
 void add_triangle(Mesh* mesh, const Vec3& a, const Vec3& b, const Vec3& c);
 
 struct ManifoldReport {
-  size_t open_edges = 0;         // edges with no opposite half-edge (holes)
-  size_t overused_edges = 0;     // half-edges used more than once (non-manifold or flipped facets)
+  size_t open_edges = 0;      // edges with no opposite half-edge (holes)
+  size_t overused_edges = 0;  // half-edges used more than once (non-manifold or flipped facets)
   size_t degenerate_triangles = 0;  // two equal corners
-  double volume = 0;             // signed; positive when the facets face outwards
+  double volume = 0;                // signed; positive when the facets face outwards
 
   bool closed_manifold() const {
     return open_edges == 0 && overused_edges == 0 && degenerate_triangles == 0 && volume > 0;

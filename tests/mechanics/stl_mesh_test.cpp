@@ -14,8 +14,11 @@ using mechanics::Vec3;
 
 // The twelve outward-facing triangles of an axis-aligned box.
 void add_box(Mesh* m, const Vec3& lo, const Vec3& hi) {
-  auto p = [&](int i) { return Vec3{i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]}; };
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  auto p = [&](int i) {
+    return Vec3{i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]};
+  };
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
     mechanics::add_triangle(m, p(q[0]), p(q[1]), p(q[2]));
     mechanics::add_triangle(m, p(q[0]), p(q[2]), p(q[3]));

@@ -33,6 +33,10 @@ module bracket(plate_top, motor_holes, boss_d, body_cut) {
     }
     plate_hole(boss_d, plate_top + 1);
     for (p = motor_holes) translate([p[0], p[1], plate_z]) plate_hole(m3_hole, motor_plate_t);
+    // Cable windows in the side walls, above the foot (bridged at the top when printed).
+    for (s = [-1, 1])
+      translate([-bracket_window_l / 2, s * (bracket_plate_w / 2 - bracket_wall / 2) - bracket_wall, base_plate_t + foot_t])
+        cube([bracket_window_l, 2 * bracket_wall, plate_z - bracket_window_top - base_plate_t - foot_t]);
     // The motor body reaches into the foot.
     translate([body_cut[0], body_cut[1], base_plate_t + 1]) cylinder(r = body_cut[2], h = foot_t);
     for (x = foot_x, s = [-1, 1])
@@ -45,3 +49,16 @@ module bracket(plate_top, motor_holes, boss_d, body_cut) {
 module bracket_print() { translate([0, 0, bracket_x1]) rotate([0, 90, 0]) children(); }
 
 bracket_screw_r = [base_d / 2 - bracket_tab_l + 6, base_d / 2 - 6];
+
+// The NEMA 17 bracket, in its assembly position (the pinion axis at the origin).
+module bracket_stepper() {
+  h = nema17_hole_spacing / 2;
+  bracket(stepper_plate_top, [[h, h], [h, -h], [-h, h], [-h, -h]], nema17_boss_d + 1, [0, 0, 0]);
+}
+
+// The DC gear motor bracket: the gearbox axis sits dc_boss_offset outwards of the shaft.
+module bracket_dc() {
+  holes = [for (i = [0:dc_hole_count - 1])
+    [dc_boss_offset, 0] + dc_hole_circle / 2 * [cos(i * 360 / dc_hole_count), sin(i * 360 / dc_hole_count)]];
+  bracket(dc_plate_top, holes, dc_boss_d + 1, [dc_boss_offset, 0, dc_gearbox_d / 2 + 1]);
+}

@@ -24,3 +24,7 @@ module pinion(hub_h, shaft_d, flat) {
     }
   }
 }
+
+// The two motor options' pinions.
+module pinion_stepper() { pinion(stepper_pinion_hub_h, nema17_shaft_d, nema17_shaft_flat); }
+module pinion_dc() { pinion(dc_pinion_hub_h, dc_shaft_d, dc_shaft_flat); }

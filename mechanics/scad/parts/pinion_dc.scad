@@ -3,5 +3,5 @@ include <../params.scad>
 use <../common.scad>
 use <../lib/pinion.scad>
 
-pinion(dc_pinion_hub_h, dc_shaft_d, dc_shaft_flat);
+pinion_dc();
 echo(str("machine: pinion_dc teeth=", gear_motor_teeth, " module=", gear_module));

@@ -4,5 +4,5 @@ include <../params.scad>
 use <../common.scad>
 use <../lib/pinion.scad>
 
-pinion(stepper_pinion_hub_h, nema17_shaft_d, nema17_shaft_flat);
+pinion_stepper();
 echo(str("machine: pinion_stepper teeth=", gear_motor_teeth, " module=", gear_module));
