@@ -11,6 +11,7 @@ endif()
 add_executable(simavr_tests
   board_fixture.cpp
   signals_test.cpp
+  harness_test.cpp
   protocol_test.cpp
   motion_test.cpp
   safety_test.cpp
@@ -19,5 +20,18 @@ target_link_libraries(simavr_tests PRIVATE turntable_simavr scanhost_board scanh
 if(SCANNER_HAVE_FIRMWARE)
   # The .elf of this tree, built by the firmware-avr target before the tests run.
   target_compile_definitions(simavr_tests PRIVATE SCANNER_FIRMWARE_ELF="${FIRMWARE_ELF}")
+endif()
+# probe/probe.c: a small AVR program for the harness's own tests (PWM, coils, UART, watchdog).
+find_program(AVR_GCC avr-gcc)
+if(AVR_GCC)
+  set(PROBE_ELF ${CMAKE_CURRENT_BINARY_DIR}/probe.elf)
+  add_custom_command(OUTPUT ${PROBE_ELF}
+    COMMAND ${AVR_GCC} -mmcu=atmega328p -Os -DF_CPU=16000000UL -Wall -Wextra -Werror
+            -o ${PROBE_ELF} ${CMAKE_CURRENT_SOURCE_DIR}/probe/probe.c
+    DEPENDS probe/probe.c
+    COMMENT "probe.elf for the simavr harness tests")
+  add_custom_target(simavr-probe ALL DEPENDS ${PROBE_ELF})
+  add_dependencies(simavr_tests simavr-probe)
+  target_compile_definitions(simavr_tests PRIVATE SCANNER_PROBE_ELF="${PROBE_ELF}")
 endif()
 gtest_discover_tests(simavr_tests TEST_PREFIX "simavr." PROPERTIES TIMEOUT 60)
