@@ -1,6 +1,15 @@
 // The real turntable firmware (.elf) on a simulated ATmega328P at 16 MHz (libsimavr): UART0 as
 // bytes in and out, edges of the L298N outputs with cycle stamps, and the board's inputs.
 // Single-threaded: everything happens inside the run calls, on the caller's thread.
+//
+// A simulator driving platter physics from the real binary (issue 4) uses it like this:
+//   SimulatedBoard board(elf);  PtyBridge bridge(board, link);   // UART0 on a pty
+//   board.on_coils([&](uint64_t cycle, uint8_t in1_to_in4) { platter.coils(cycle, in1_to_in4); });
+//   board.on_edge([&](const PinEdge& e) { if (e.pin == Output::kEna) platter.ena(e.cycle, e.level); });
+//   board.set_realtime(true);
+//   while (running) { bridge.pump(); board.run_for(kCpuHz / 1000); platter.advance(board.cycle()); }
+// with board.set_input(Input::kHome, ...) for the home switch and set_adc_millivolts(0, ...) for
+// the potentiometer. Cycle stamps convert to seconds as cycle / kCpuHz. This API is stable.
 #pragma once
 
 #include <stdint.h>
@@ -78,7 +87,9 @@ class SimulatedBoard {
   void uart_send(std::string_view bytes);
   // Bytes queued and not yet on the wire.
   size_t uart_queued() const { return uart_queue_.size(); }
-  // Cycles one byte takes on the wire at the baud rate the firmware configured.
+  // Cycles one byte takes on the wire (8N1, 10 bits) at the baud rate the firmware configured.
+  // libsimavr itself paces UART bytes at 11 bit times, so sustained throughput in the simulator
+  // is about 10 % below a real line's; single bytes are stamped with the 10-bit time.
   uint32_t uart_byte_cycles() const;
 
   // Listeners are called in the order added, from inside the run calls.
