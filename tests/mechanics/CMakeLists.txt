@@ -23,6 +23,17 @@ target_compile_definitions(mechanics_tests PRIVATE
   PARAMS_SCAD="${mechanics_dir}/scad/params.scad")
 gtest_discover_tests(mechanics_tests TEST_PREFIX "mechanics." PROPERTIES LABELS mechanics)
 
+# make-machine-scad refuses a bad profile with a message naming the key, and writes nothing.
+add_test(NAME mechanics_machine_scad_rejects_bad_profile
+  COMMAND make-machine-scad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_teeth.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/bad/machine.scad)
+set_tests_properties(mechanics_machine_scad_rejects_bad_profile PROPERTIES WILL_FAIL ON LABELS mechanics)
+add_test(NAME mechanics_machine_scad_bad_profile_message
+  COMMAND make-machine-scad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_teeth.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/bad/machine.scad)
+set_tests_properties(mechanics_machine_scad_bad_profile_message PROPERTIES LABELS mechanics
+  PASS_REGULAR_EXPRESSION "bad_teeth.toml: \\[gear\\] motor_teeth must divide")
+
 # The build volume every part must fit, from params.scad (the one place it is named).
 file(STRINGS ${mechanics_dir}/scad/params.scad bed_lines REGEX "^bed_(size|height) *= *[0-9]+;")
 string(REGEX MATCH "bed_size *= *([0-9]+)" _ "${bed_lines}")
@@ -42,6 +53,8 @@ foreach(scad ${MECHANICS_PARTS})
   set(check_args "--bed ${bed_size} --max-height ${bed_height}")
   if(part STREQUAL "platter_gear")
     string(APPEND check_args " --profile ${MACHINE_PROFILE} --gear platter")
+  elseif(part STREQUAL "platter_sector")
+    string(APPEND check_args " --profile ${MACHINE_PROFILE} --platter")
   elseif(part MATCHES "^pinion_")
     string(APPEND check_args " --profile ${MACHINE_PROFILE} --gear motor")
   endif()

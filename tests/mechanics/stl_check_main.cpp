@@ -2,6 +2,7 @@
 // fitting the print bed, and, for a gear, the number of teeth that the machine profile names.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 
 #include "profile/machine_profile.h"
@@ -17,11 +18,16 @@ int main(int argc, char** argv) {
   app.add_option("--profile", profile_path, "machine profile with the gear teeth")
       ->check(CLI::ExistingFile);
   app.add_option("--gear", gear, "which gear of the profile this part is")
-      ->check(CLI::IsMember({"motor", "platter"}));
+      ->check(CLI::IsMember({"motor", "platter"}))
+      ->needs("--profile");
+  bool platter = false;
+  app.add_flag("--platter", platter,
+               "a platter sector: its radius must be the profile's diameter / 2")
+      ->needs("--profile");
   app.add_option("--tip-band", tip_band, "radial band below the tips where teeth are counted, mm");
   CLI11_PARSE(app, argc, argv);
-  if (gear.empty() != profile_path.empty()) {
-    std::cerr << "stl-check: --gear and --profile go together\n";
+  if (profile_path.size() && gear.empty() && !platter) {
+    std::cerr << "stl-check: --profile needs --gear or --platter\n";
     return 2;
   }
   try {
@@ -49,6 +55,16 @@ int main(int argc, char** argv) {
       std::cout << "teeth=" << teeth << " profile_" << gear << "_teeth=" << expected << '\n';
       if (teeth != expected) {
         std::cerr << "the part has " << teeth << " teeth, the profile says " << expected << '\n';
+        ok = false;
+      }
+    }
+    if (platter) {
+      const double want = profile::load_profile(profile_path).platter_diameter_mm / 2;
+      const double r = mechanics::max_radius(mesh);
+      std::cout << "radius=" << r << " profile_platter_radius=" << want << '\n';
+      // The outline is a polygon inscribed in the circle: its corners lie on it.
+      if (std::abs(r - want) > 0.05) {
+        std::cerr << "the sector's radius is " << r << " mm, the profile says " << want << '\n';
         ok = false;
       }
     }

@@ -139,9 +139,14 @@ Box bounding_box(const Mesh& mesh) {
   return box;
 }
 
-int count_teeth(const Mesh& mesh, double tip_band) {
+double max_radius(const Mesh& mesh) {
   double r_max = 0;
   for (const Vec3& v : mesh.vertices) r_max = std::max(r_max, std::hypot(v[0], v[1]));
+  return r_max;
+}
+
+int count_teeth(const Mesh& mesh, double tip_band) {
+  const double r_max = max_radius(mesh);
   std::vector<double> angles;
   for (const Vec3& v : mesh.vertices) {
     if (std::hypot(v[0], v[1]) >= r_max - tip_band) angles.push_back(std::atan2(v[1], v[0]));

@@ -44,6 +44,9 @@ struct Box {
 };
 Box bounding_box(const Mesh& mesh);
 
+// The largest distance of a vertex from the z axis.
+double max_radius(const Mesh& mesh);
+
 // Teeth of a spur gear whose axis is z through the origin: the clusters of vertices, by angle,
 // within `tip_band` mm of the largest radius.
 int count_teeth(const Mesh& mesh, double tip_band);
