@@ -331,9 +331,12 @@ void resume() {
 void halt() {
   stepper::abort();
   planner::init();
-  dcmotor::halt();
-  stepper::energize(0);
-  if (dc()) dcmotor::release();
+  if (dc()) {
+    dcmotor::halt();
+    dcmotor::release();
+  } else {
+    stepper::energize(0);
+  }
   energized = false;
   is_homed = false;
   spin_speed = 0;

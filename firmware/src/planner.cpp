@@ -61,6 +61,8 @@ void push_ramp(uint32_t count, bool up) {
   stepper::Segment s;
   s.count = static_cast<uint16_t>(count);
   s.dir = dir;
+  s.ramp = up ? 1 : -1;
+  s.ramp_end = up ? n + count : n - count;
   if (count == 1) {
     s.interval = q8(total);
     s.add = 0;
@@ -83,6 +85,8 @@ void push_steady(uint32_t count, uint32_t interval) {
   s.dir = dir;
   s.interval = interval;
   s.add = 0;
+  s.ramp = 0;
+  s.ramp_end = n;
   stepper::push(s);
 }
 
@@ -168,6 +172,7 @@ void spin(int32_t speed) {
 
 void stop() {
   if (mode == Mode::kIdle) return;
+  n = stepper::cut(&dir);  // decelerate from the step running now, not from the queue's end
   left = 0;
   mode = Mode::kStop;
   fill();

@@ -19,6 +19,8 @@ uint32_t interval;
 int32_t add;
 uint16_t left;
 int8_t dir;
+uint32_t ramp_end;
+int8_t ramp;
 uint8_t fraction;    // sub-cycle remainder carried from step to step, so time never drifts
 uint8_t phase_step;  // 1 half step, 2 full step
 uint8_t phase;       // 0..7
@@ -35,6 +37,8 @@ void load(const Segment& s) {
   add = s.add;
   left = s.count;
   dir = s.dir;
+  ramp_end = s.ramp_end;
+  ramp = s.ramp;
 }
 
 // Cycles until the next step of the loaded segment, with the sub-cycle remainder carried.
@@ -90,6 +94,19 @@ void abort() {
   timer_on = false;
   head = tail = 0;
   hal::irq_restore(saved);
+}
+
+uint32_t cut(int8_t* direction) {
+  const uint8_t saved = hal::irq_save();
+  uint32_t n = 0;
+  if (timer_on) {
+    *direction = dir;
+    head = tail;
+    n = ramp_end - static_cast<uint32_t>(ramp * static_cast<int32_t>(left - 1));
+    left = 1;
+  }
+  hal::irq_restore(saved);
+  return n;
 }
 
 int32_t position() {

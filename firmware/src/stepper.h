@@ -8,11 +8,15 @@ namespace stepper {
 
 // `count` steps in direction `dir` (+1/-1); the first comes `interval` after the previous
 // event and each next one `add` later or earlier. Intervals are in CPU cycles x 256.
+// ramp_end and ramp tell the planner where a cut segment leaves the trapezoid: the ramp index
+// after its last step, and +1/-1/0 for accelerating, decelerating or steady.
 struct Segment {
   uint32_t interval;
   int32_t add;
+  uint32_t ramp_end;
   uint16_t count;
   int8_t dir;
+  int8_t ramp;
 };
 
 constexpr uint8_t kQueueSize = 8;  // a power of two
@@ -27,6 +31,10 @@ void push(const Segment& s);
 bool running();
 // Stops at once and drops the queue (e-stop, alarms): steps are not lost from position().
 void abort();
+// Drops the queued segments and ends the running one after its next step, so that a stop
+// starts decelerating at once; returns the ramp index after that step (0 when stopped) and
+// sets *direction to the running segment's.
+uint32_t cut(int8_t* direction);
 
 // Position in steps (safe to call from the main loop).
 int32_t position();

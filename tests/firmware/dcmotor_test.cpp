@@ -53,6 +53,9 @@ TEST(DcMotor, BlockedShaftRaisesTheStallAlarm) {
   EXPECT_EQ(alarm.get("msg"), "stall");
   EXPECT_EQ(fake_hal::ena(), 0);
   EXPECT_EQ(fake_hal::bridge_inputs(), 0);
+  fake_hal::outputs_driven_since_last_check();
+  b.run_ms(50);
+  EXPECT_FALSE(fake_hal::outputs_driven_since_last_check());
 }
 
 TEST(DcMotor, WithoutEncoderTheAngleIsEstimatedFromTheIndexWithItsUncertainty) {

@@ -24,6 +24,7 @@ struct State {
   double encoder = 0;
   uint32_t kicks = 0;
   bool eeprom_broken = false;
+  bool driven = false;
   bool dc_model = false, dc_stalled = false;
   double dc_full = 2000, dc_speed = 0;
   int32_t dc_index = 0;
@@ -171,6 +172,11 @@ uint8_t enb() {
 }
 bool led() {
   return s.led;
+}
+bool outputs_driven_since_last_check() {
+  const bool d = s.driven;
+  s.driven = false;
+  return d;
 }
 void set_home(bool active) {
   s.home = active;

@@ -35,6 +35,9 @@ uint8_t ena();
 uint8_t enb();
 bool led();
 
+// True when ENA/ENB or IN1..IN4 were driven (even for a moment) since the last call.
+bool outputs_driven_since_last_check();
+
 void set_home(bool active);
 void set_estop(bool active);
 void set_pot(uint16_t value);

@@ -129,9 +129,9 @@ TEST_F(Planner, SpinReachesItsSpeedReversesThroughRestAndStops) {
   fake_hal::advance_ms(1000);
   EXPECT_FALSE(planner::active());
   EXPECT_FALSE(stepper::running());
-  // Stopping from 400 steps/s at 1600 steps/s^2 takes v^2 / 2a = 50 steps, after the loaded
-  // and the queued segments (10 ms of cruise, 5 steps, each).
-  EXPECT_LE(at_stop - stepper::position(), 50 + (stepper::kQueueSize + 1) * 5);
+  // Stopping from 400 steps/s at 1600 steps/s^2 takes v^2 / 2a = 50 steps; the queued
+  // segments are dropped, so it starts after the step running now.
+  EXPECT_LE(at_stop - stepper::position(), 50 + 1);
   EXPECT_GE(at_stop - stepper::position(), 50);
   (void)t0;
 }

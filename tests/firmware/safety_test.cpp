@@ -24,8 +24,10 @@ TEST(Safety, EstopInputStopsAtOnceAndLatches) {
   EXPECT_EQ(fake_hal::bridge_inputs(), 0);
   EXPECT_TRUE(fake_hal::led());
   fake_hal::take_steps();
+  fake_hal::outputs_driven_since_last_check();
   b.run_ms(100);
   EXPECT_TRUE(fake_hal::take_steps().empty());
+  EXPECT_FALSE(fake_hal::outputs_driven_since_last_check()) << "no glitch while the alarm holds";
   Msg st = b.status();
   EXPECT_EQ(st.get("state"), "alarm");
   EXPECT_EQ(st.get("alarm"), "estop");

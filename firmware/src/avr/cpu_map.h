@@ -12,9 +12,12 @@
 #define COIL_MASK (0x0F << COIL_SHIFT)
 
 // L298N ENA on D11 (OC2A) and ENB on D3 (OC2B): Timer2 hardware PWM.
+// At duty 0 and 255 the pins are plain outputs (PORTB/PORTD bits), written only then.
 #define ENA_DDR DDRB
+#define ENA_PORT PORTB
 #define ENA_BIT PB3
 #define ENB_DDR DDRD
+#define ENB_PORT PORTD
 #define ENB_BIT PD3
 
 // Potentiometer wiper on A0 (ADC0) for manual speed.

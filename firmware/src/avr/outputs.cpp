@@ -22,11 +22,24 @@ void hal::set_bridge_inputs(uint8_t in1_to_in4) {
   COIL_PORT = (COIL_PORT & ~COIL_MASK) | ((in1_to_in4 << COIL_SHIFT) & COIL_MASK);
 }
 
+// Duty 0 and 255 disconnect the compare output and hold the pin low or high: fast PWM gives a
+// one-count pulse at 0, and a steady level is unambiguous for any observer at 255.
 void hal::set_enable_duty(uint8_t ena, uint8_t enb) {
-  // Duty 0 disconnects the compare output: fast PWM would still give a one-count pulse.
+  // The latches first: simavr (like an observer of the port) sees a connected compare output
+  // follow a port write, so the port is written only while the output is about to change mode.
+  if (ena == 255) {
+    ENA_PORT |= _BV(ENA_BIT);
+  } else {
+    ENA_PORT &= ~_BV(ENA_BIT);
+  }
+  if (enb == 255) {
+    ENB_PORT |= _BV(ENB_BIT);
+  } else {
+    ENB_PORT &= ~_BV(ENB_BIT);
+  }
   uint8_t com = 0;
-  if (ena) com |= _BV(COM2A1);
-  if (enb) com |= _BV(COM2B1);
+  if (ena != 0 && ena != 255) com |= _BV(COM2A1);
+  if (enb != 0 && enb != 255) com |= _BV(COM2B1);
   OCR2A = ena;
   OCR2B = enb;
   TCCR2A = static_cast<uint8_t>((TCCR2A & ~(_BV(COM2A1) | _BV(COM2B1))) | com);

@@ -12,7 +12,8 @@ namespace {
 constexpr uint16_t kSoftResetMagic = 0x5AFE;
 
 volatile uint32_t ms;
-uint8_t reset_flags;
+// Set in .init3, before .bss is cleared: it must live outside .bss.
+uint8_t reset_flags __attribute__((section(".noinit")));
 // Survives a reset: tells a requested restart (Ctrl-X) from a watchdog timeout.
 uint16_t soft_reset __attribute__((section(".noinit")));
 
