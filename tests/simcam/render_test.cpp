@@ -1,14 +1,137 @@
+// The renderer is geometrically right: points fixed to the platter appear where the ground-truth
+// camera projects them, at every platter angle.
 #include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
 
 #include "sim/render.h"
 #include "sim/scene.h"
+#include "sim/scene_objects.h"
+#include "simcam_scene.h"
 
-TEST(Render, Smoke) {
-  sim::SceneOptions o;
-  o.objects = {sim::PlacedObject{sim::ObjectKind::kVase}};
-  const sim::Scene scene = sim::build_scene(o);
-  sim::PinholeCamera cam;
-  cam.world_from_camera = sim::turntable_camera_pose(450, 120, 60);
-  const auto img = sim::render(scene, cam, 0);
-  EXPECT_GT(cv::countNonZero(img.labels == 3), 1000);
+namespace {
+
+// A 2.4 mm square of pure red at p (platter frame), facing the camera at platter angle a.
+sim::Mesh marker(const sim::PinholeCamera& cam, double angle_deg, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f centre =
+      (sim::world_from_platter(angle_deg).inverse() * cam.world_from_camera.translation())
+          .cast<float>();
+  const Eigen::Vector3f n = (centre - p).normalized();
+  const Eigen::Vector3f u = n.cross(Eigen::Vector3f::UnitZ()).normalized() * 2.4f;
+  const Eigen::Vector3f v = n.cross(u).normalized() * 2.4f;
+  sim::Mesh m = sim::make_rectangle(p - u / 2 - v / 2, u, v, 1, 1);
+  m.part = sim::Part::kObject;
+  return m;
 }
+
+// Centroid of the pixels where two renders differ, or (-1, -1) when they do not.
+cv::Point2d changed_centroid(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  cv::Mat grey;
+  cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
+  const cv::Mat changed = grey > 1;
+  const cv::Moments m = cv::moments(changed, true);
+  if (m.m00 < 1) return {-1, -1};
+  return {m.m10 / m.m00, m.m01 / m.m00};
+}
+
+TEST(RenderGeometry, MarkersAppearWhereTheGroundTruthCameraProjectsThem) {
+  const sim::PinholeCamera cam = simcam_test::test_camera();
+  const std::vector<Eigen::Vector3f> points = {
+      {0, 0, 80}, {90, 20, 10}, {-40, -70, 150}, {60, -60, 45}, {-100, 30, 200}};
+  int checked = 0;
+  const sim::Scene base = simcam_test::scene_with(sim::ObjectKind::kBox);
+  for (double angle : {0.0, 37.5, 121.0, 250.0, 333.3}) {
+    const sim::RenderImage without = sim::render(base, cam, angle);
+    for (const auto& p : points) {
+      sim::Scene scene = base;
+      scene.textures.push_back(cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 255)));
+      sim::Mesh m = marker(cam, angle, p);
+      m.texture = static_cast<int>(scene.textures.size()) - 1;
+      scene.turning.push_back(m);
+      const sim::RenderImage r = sim::render(scene, cam, angle);
+      Eigen::Vector2d expected;
+      ASSERT_TRUE(sim::project_platter_point(cam, angle, p.cast<double>(), &expected));
+      // Occluded (the box in front of it): the depth there is nearer than the marker's.
+      const double z = (sim::camera_from_platter(cam, angle) * p.cast<double>()).z();
+      const cv::Point px(int(expected.x()), int(expected.y()));
+      if (!cv::Rect(0, 0, cam.width, cam.height).contains(px)) continue;
+      if (r.depth.at<float>(px) < z - 2) continue;
+      const cv::Point2d found = changed_centroid(r.colour, without.colour);
+      EXPECT_NEAR(found.x, expected.x(), 1.0) << "angle " << angle << " point " << p.transpose();
+      EXPECT_NEAR(found.y, expected.y(), 1.0) << "angle " << angle << " point " << p.transpose();
+      EXPECT_NEAR(r.depth.at<float>(px), z, 1.5);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 18) << "too few markers visible to test";
+}
+
+TEST(RenderGeometry, EveryObjectPixelLiesOnTheObjectsSurface) {
+  // Back-project object pixels with their depth: each must land on the box (80 × 60 × 70 mm).
+  const sim::PinholeCamera cam = simcam_test::test_camera();
+  const sim::Scene scene = simcam_test::scene_with(sim::ObjectKind::kBox);
+  const double angle = 28;
+  const sim::RenderImage r = sim::render(scene, cam, angle);
+  const Eigen::Isometry3d platter_from_camera = sim::camera_from_platter(cam, angle).inverse();
+  int n = 0;
+  double worst = 0;
+  for (int y = 0; y < cam.height; y += 3) {
+    for (int x = 0; x < cam.width; x += 3) {
+      if (r.labels.at<uint8_t>(y, x) != uint8_t(sim::Part::kObject)) continue;
+      const double z = r.depth.at<float>(y, x);
+      const Eigen::Vector3d pc((x + 0.5 - cam.cx) / cam.fx * z, (y + 0.5 - cam.cy) / cam.fy * z, z);
+      const Eigen::Vector3d p = platter_from_camera * pc;
+      // Distance to the box surface: the smallest gap to a face, the point being inside or on it.
+      const Eigen::Vector3d half(40, 30, 35);
+      const Eigen::Vector3d q(std::abs(p.x()), std::abs(p.y()), std::abs(p.z() - 35));
+      const double outside = (q - half).cwiseMax(0).norm();
+      const double inside = std::min({half.x() - q.x(), half.y() - q.y(), half.z() - q.z()});
+      worst = std::max(worst, outside > 0 ? outside : std::max(0.0, inside));
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 1500);
+  EXPECT_LT(worst, 0.5) << "mm off the box's surface";
+}
+
+TEST(RenderScene, LabelsShowObjectPlatterAndBackgroundOnly) {
+  const sim::PinholeCamera cam = simcam_test::test_camera();
+  const sim::RenderImage r = sim::render(simcam_test::scene_with(sim::ObjectKind::kVase), cam, 0);
+  const int total = cam.width * cam.height;
+  const int object = cv::countNonZero(r.labels == uint8_t(sim::Part::kObject));
+  const int platter = cv::countNonZero(r.labels == uint8_t(sim::Part::kPlatter));
+  const int background = cv::countNonZero(r.labels == uint8_t(sim::Part::kBackground));
+  EXPECT_EQ(object + platter + background, total) << "the backdrop must fill the view";
+  EXPECT_GT(object, total / 20);
+  EXPECT_GT(platter, total / 50);
+  EXPECT_GT(background, total / 4);
+}
+
+TEST(RenderScene, BunnyIsScaledOntoThePlatter) {
+  if (!std::filesystem::exists(simcam_test::bunny_path())) {
+    GTEST_SKIP() << "missing " << simcam_test::bunny_path();
+  }
+  sim::SceneOptions o;
+  o.bunny_ply = simcam_test::bunny_path();
+  const sim::Scene scene = sim::build_scene(o);
+  const Eigen::AlignedBox3f box = scene.object_mesh().bounds();
+  EXPECT_NEAR(box.min().z(), 0, 1e-3);
+  EXPECT_NEAR(box.max().z(), o.bunny_height_mm, 1e-3);
+  EXPECT_LT(box.sizes().head<2>().maxCoeff(), 150) << "fits the platter's object limit";
+  const sim::RenderImage r = sim::render(scene, simcam_test::test_camera(), 90);
+  EXPECT_GT(cv::countNonZero(r.labels == uint8_t(sim::Part::kObject)), 640 * 480 / 20);
+}
+
+TEST(RenderScene, UnknownObjectNameIsRefusedWithTheChoices) {
+  EXPECT_EQ(sim::parse_object_kind("vase"), sim::ObjectKind::kVase);
+  try {
+    sim::parse_object_kind("teapot");
+    FAIL() << "accepted 'teapot'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bunny, vase, box or plain"), std::string::npos);
+  }
+}
+
+}  // namespace
