@@ -24,3 +24,23 @@ target_link_libraries(scanhost_sim_camera PUBLIC opencv_core opencv_imgproc open
                       TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
                       scanhost_camera scanhost_profile OpenSSL::Crypto ZLIB::ZLIB)
 # --- end of the virtual camera block ---------------------------------------------------------
+
+# --- Simulated turntable (scanhost_sim) --------------------------------------------------------
+# Platter physics, the host-built firmware core on a simulated HAL (or the real .elf in simavr),
+# the pty, fault injection and `scanhost sim`.
+add_library(scanhost_sim STATIC
+  platter.cpp
+  platter_history.cpp
+  serial_faults.cpp
+  sim_hal.cpp
+  simulator.cpp
+  simulator_avr.cpp
+  simulator_pty.cpp
+  sim_command.cpp)
+target_include_directories(scanhost_sim PUBLIC ${SCANHOST_SRC})
+target_link_libraries(scanhost_sim PUBLIC scanhost_profile scanhost_sim_camera firmware_core
+                      CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:turntable_simavr>)
+target_compile_definitions(scanhost_sim PRIVATE
+  $<$<TARGET_EXISTS:turntable_simavr>:SCANNER_HAVE_SIMAVR>
+  SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}")
+# --- end of the simulated turntable block -------------------------------------------------------
