@@ -120,10 +120,14 @@ TEST(ScanFolder, PlainFolderTakesAnglesFromAList) {
                std::runtime_error);
 }
 
-// Poses of a camera on a tilted ring looking at the origin, turning by -angle (object turns +).
+// The synthetic ring's frame in the world: tilted and shifted.
+Eigen::Matrix3d tilt() {
+  return Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+}
+
+// Poses of a camera on a tilted ring looking at its centre, at -angle about the ring's axis (the
+// object turns by +angle).
 std::vector<sfm::Pose> ring_poses(const std::vector<double>& angles, double radius, double height) {
-  const Eigen::Matrix3d tilt =
-      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
   const Eigen::Vector3d offset(0.4, -0.2, 1.0);
   std::vector<sfm::Pose> poses;
   for (double a : angles) {
@@ -135,7 +139,7 @@ std::vector<sfm::Pose> ring_poses(const std::vector<double>& angles, double radi
     rotation.row(0) = x;
     rotation.row(1) = z.cross(x);
     rotation.row(2) = z;
-    poses.push_back(sfm::Pose::from_center(rotation * tilt.transpose(), tilt * c + offset));
+    poses.push_back(sfm::Pose::from_center(rotation * tilt().transpose(), tilt() * c + offset));
   }
   return poses;
 }
@@ -149,7 +153,9 @@ TEST(RingFit, RecoversRadiusDirectionAndAngleErrors) {
   const sfm::RingFit fit = sfm::fit_ring(centers, commanded);
   EXPECT_NEAR(fit.radius, 5.0, 1e-9);
   EXPECT_LT(fit.rms_residual, 1e-9);
-  EXPECT_EQ(fit.angle_sign, -1);
+  // The camera turns by -commanded about the ring's axis: the fitted axis, signed by the turning
+  // direction, is the opposite of it.
+  EXPECT_NEAR((fit.angle_sign * fit.axis).dot(tilt() * Eigen::Vector3d::UnitZ()), -1.0, 1e-9);
   EXPECT_NEAR(fit.max_abs_angle_error_deg, 0.5 * 6 / 7, 1e-6);  // offset absorbs 1/7 of it
   EXPECT_THROW(sfm::fit_ring({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}), std::invalid_argument);
 }

@@ -218,9 +218,12 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
                        "--output_path", (ws / "triangulated").string(), "--Mapper.num_threads",
                        threads},
                       fixed_intrinsics_flags("Mapper.ba_")));
+    // The turntable gives the poses: the adjustment moves the points only. Freeing the poses
+    // too let the sparse rings drift (temple: rotation errors from 0.25° to 1.9°), because a
+    // single bundle_adjuster pass does not filter outliers and retriangulate as the mapper does.
     colmap.run("bundle-adjustment", "bundle_adjuster",
                concat({"--input_path", (ws / "triangulated").string(), "--output_path",
-                       result.model_dir.string()},
+                       result.model_dir.string(), "--BundleAdjustment.refine_extrinsics", "0"},
                       fixed_intrinsics_flags("BundleAdjustment.")));
     result.model = read_binary_model(result.model_dir);
   } else {

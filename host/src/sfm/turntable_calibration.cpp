@@ -35,11 +35,32 @@ Eigen::Matrix3d mean_rotation(const std::vector<Eigen::Matrix3d>& rotations) {
   return svd.matrixU() * fix * svd.matrixV().transpose();
 }
 
+json matrix_json(const Eigen::Matrix3d& m) {
+  json rows = json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2)});
+  return rows;
+}
+
+// A 3x3 rotation from rows; throws when it is not one.
+Eigen::Matrix3d rotation_from_json(const json& rows) {
+  Eigen::Matrix3d m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m(r, c) = rows.at(r).at(c).get<double>();
+  }
+  if ((m * m.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 || m.determinant() < 0) {
+    throw std::runtime_error("a rotation_at_zero is not a rotation matrix");
+  }
+  return m;
+}
+
 }  // namespace
 
 Pose TurntableCalibration::pose_at(double commanded_deg, bool upside_down) const {
   const Eigen::Matrix3d turn = rotation_about_z(angle_sign * commanded_deg);
-  return Pose::from_center(roll(upside_down) * rotation_at_zero * turn.transpose(),
+  const Eigen::Matrix3d at_zero = !upside_down          ? rotation_at_zero
+                                  : upside_down_at_zero ? *upside_down_at_zero
+                                                        : roll(true) * rotation_at_zero;
+  return Pose::from_center(at_zero * turn.transpose(),
                            turn * Eigen::Vector3d(radius, 0, height));
 }
 
@@ -75,13 +96,15 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
   const Eigen::Vector3d origin = ring.center + (object_center - ring.center).dot(z) * z;
   cal.height = (ring.center - origin).dot(z);
 
-  std::vector<Eigen::Matrix3d> at_zero;
+  std::vector<Eigen::Matrix3d> upright, flipped;  // world to camera at angle 0, by group
   for (size_t i = 0; i < poses.size(); ++i) {
     const Eigen::Matrix3d in_turntable = poses[i].rotation * to_turntable.transpose();
-    at_zero.push_back(roll(upside_down[i]) * in_turntable *
-                      rotation_about_z(cal.angle_sign * commanded_deg[i]));
+    (upside_down[i] ? flipped : upright)
+        .push_back(in_turntable * rotation_about_z(cal.angle_sign * commanded_deg[i]));
   }
-  cal.rotation_at_zero = mean_rotation(at_zero);
+  if (!flipped.empty()) cal.upside_down_at_zero = mean_rotation(flipped);
+  cal.rotation_at_zero =
+      upright.empty() ? roll(true) * *cal.upside_down_at_zero : mean_rotation(upright);
   return cal;
 }
 
@@ -100,12 +123,7 @@ std::filesystem::path default_calibration_path() {
 }
 
 void save_calibration(const TurntableCalibration& cal, const std::filesystem::path& path) {
-  json rotation = json::array();
-  for (int r = 0; r < 3; ++r) {
-    rotation.push_back({cal.rotation_at_zero(r, 0), cal.rotation_at_zero(r, 1),
-                        cal.rotation_at_zero(r, 2)});
-  }
-  const json doc = {
+  json doc = {
       {"format", 1},
       {"what", "scanhost turntable calibration"},
       {"source", cal.source},
@@ -117,8 +135,9 @@ void save_calibration(const TurntableCalibration& cal, const std::filesystem::pa
         {"angle_sign", cal.angle_sign},
         {"rms_residual", cal.ring_rms_residual},
         {"rms_angle_error_deg", cal.rms_angle_error_deg}}},
-      {"rotation_at_zero", rotation},
+      {"rotation_at_zero", matrix_json(cal.rotation_at_zero)},
   };
+  if (cal.upside_down_at_zero) doc["upside_down_at_zero"] = matrix_json(*cal.upside_down_at_zero);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const std::filesystem::path temporary = path.string() + ".tmp";
   {
@@ -147,15 +166,12 @@ TurntableCalibration load_calibration(const std::filesystem::path& path) {
     cal.angle_sign = ring.at("angle_sign").get<int>();
     cal.ring_rms_residual = ring.value("rms_residual", 0.0);
     cal.rms_angle_error_deg = ring.value("rms_angle_error_deg", 0.0);
-    const json& rotation = doc.at("rotation_at_zero");
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) cal.rotation_at_zero(r, c) = rotation.at(r).at(c).get<double>();
+    cal.rotation_at_zero = rotation_from_json(doc.at("rotation_at_zero"));
+    if (doc.contains("upside_down_at_zero")) {
+      cal.upside_down_at_zero = rotation_from_json(doc.at("upside_down_at_zero"));
     }
-    const Eigen::Matrix3d& rot = cal.rotation_at_zero;
-    if (!(cal.radius > 0) || (cal.angle_sign != 1 && cal.angle_sign != -1) ||
-        (rot * rot.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
-        rot.determinant() < 0) {
-      throw std::runtime_error("radius, angle_sign or rotation_at_zero out of range");
+    if (!(cal.radius > 0) || (cal.angle_sign != 1 && cal.angle_sign != -1)) {
+      throw std::runtime_error("radius or angle_sign out of range");
     }
     return cal;
   } catch (const std::exception& e) {

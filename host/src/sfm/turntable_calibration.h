@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct TurntableCalibration {
   double height = 0;  // camera centre above the origin, along z
   int angle_sign = 1;  // the camera's angle about z is angle_sign * commanded angle
   Eigen::Matrix3d rotation_at_zero = Eigen::Matrix3d::Identity();  // world to camera, angle 0
+  // The same for shots taken upside down, when it was fitted from some: Middlebury's gantry turns
+  // the object over, which is a 180° roll of the camera only approximately.
+  std::optional<Eigen::Matrix3d> upside_down_at_zero;
   double ring_rms_residual = 0;    // of the centres it was fitted from, from the ring
   double rms_angle_error_deg = 0;  // of those centres, against their commanded angles
   int images = 0;                  // how many posed shots it was fitted from
