@@ -96,5 +96,37 @@ TEST_F(Motion, StopDeceleratesInsteadOfHalting) {
   EXPECT_EQ(done->field("pos"), std::to_string(std::abs(steps.position_half_steps())));
 }
 
+TEST_F(Motion, SpinRunsAtTheCommandedRpmAndReportsPosition) {
+  configure_stepper(4000, 8000);
+  expect_ok("SET pos_ms=100");
+  const auto info = expect_ok("INFO");
+  ASSERT_TRUE(info.field("rev_num") && info.field("rev_den")) << info.raw;
+  const double per_turn = std::stod(*info.field("rev_num")) / std::stod(*info.field("rev_den"));
+  const auto spin = expect_ok("SPIN rpm=10");
+  const double speed = per_turn * 10 / 60;  // steps/s
+  EXPECT_EQ(spin.field("speed"), std::to_string(std::lround(speed))) << spin.raw;
+  board->run_for(avrsim::SimulatedBoard::cycles_of(1.0));  // past the ramp (0.05 s)
+  const size_t from = steps.steps().size();
+  const uint64_t start = board->cycle();
+  board->run_for(avrsim::SimulatedBoard::cycles_of(1.0));
+  const auto& s = steps.steps();
+  const double rate = (s.size() - from - 1) * double(avrsim::kCpuHz) / (s.back().cycle - s[from].cycle);
+  EXPECT_NEAR(rate, speed, speed * 0.01) << "step rate on IN1..IN4 while spinning";
+  // @pos every 100 ms with the position the coils show (the line left the board ~8 ms earlier).
+  int reports = 0;
+  for (const auto& line : console->lines()) {
+    if (line.word() != "@pos" || line.cycle < start) continue;
+    ++reports;
+    size_t stepped = 0;
+    while (stepped < s.size() && s[stepped].cycle <= line.cycle) ++stepped;
+    const long pos = std::stol(line.field("pos").value_or("0"));
+    EXPECT_NEAR(pos, static_cast<double>(stepped), speed * 0.02) << line.raw;
+  }
+  EXPECT_GE(reports, 9);
+  EXPECT_LE(reports, 11);
+  expect_ok("STOP");
+  EXPECT_TRUE(run_until_still(0.2, 2.0)) << "still spinning after STOP";
+}
+
 }  // namespace
 }  // namespace simavr_test
