@@ -117,10 +117,12 @@ dc_shaft_l = 15;
 // --- pinions -------------------------------------------------------------------------------------
 stepper_pinion_hub_h = 7;
 dc_pinion_hub_h = 4;
-pinion_hub_d = 2 * pinion_pitch_r - 2;
+pinion_hub_d = 2 * (pinion_pitch_r - gear_module - gear_root_clearance) - 1;  // inside the roots: the ring's tips pass
 pinion_bore_clearance = 0.15;
-stepper_plate_top = gear_z - stepper_pinion_hub_h - 1;  // motor plate's top: 1 mm under the pinion
-dc_plate_top = gear_z - dc_pinion_hub_h - 1;
+pinion_gap = 1;             // the pinion's clearance to the platter above and the motor plate below
+pinion_top_z = gear_top_z - pinion_gap;   // its teeth engage gear_face - pinion_gap of the ring's
+stepper_plate_top = pinion_top_z - gear_face - stepper_pinion_hub_h - pinion_gap;
+dc_plate_top = pinion_top_z - gear_face - dc_pinion_hub_h - pinion_gap;
 
 // --- home flag and switch (SS-5GL class roller-lever microswitch) ---------------------------------
 flag_radius = 50;           // where the flag hangs under the platter gear web
@@ -191,5 +193,5 @@ assert(platter_d >= 250, "the platter must be at least 250 mm");
 assert(machine_max_object_diameter <= platter_d, "the object must fit the platter");
 assert(gear_centre_distance + pinion_pitch_r + gear_module < platter_d / 2 - platter_skirt_w,
        "the pinion must stay under the platter");
-assert(dc_shaft_l - motor_plate_t >= dc_pinion_hub_h + gear_face - 2,
-       "the DC motor shaft must reach through its pinion");
+assert(dc_shaft_l - motor_plate_t - pinion_gap >= dc_pinion_hub_h + gear_face / 2,
+       "the DC motor shaft must reach through the pinion's hub and half its teeth");

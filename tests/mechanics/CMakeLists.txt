@@ -70,3 +70,20 @@ foreach(scad ${MECHANICS_PARTS})
     set_tests_properties(mechanics_part_${part} PROPERTIES LABELS mechanics TIMEOUT 120)
   endif()
 endforeach()
+
+# Nothing that turns touches what stands still, the gear pair included (checks/interference.scad):
+# with the home flag over its switch (stepper), and with a sector's rib over the pinion (DC).
+# The only test of the parts together; CGAL takes 30-60 s for each on one core.
+foreach(check stepper:120 dc:315)
+  string(REPLACE ":" ";" check ${check})
+  list(GET check 0 motor)
+  list(GET check 1 turn)
+  add_test(NAME mechanics_interference_${motor}_${turn}
+    COMMAND ${CMAKE_COMMAND} -E env OPENSCADPATH=${MECHANICS_GENERATED_DIR}
+            ${OPENSCAD} -D "motor=\"${motor}\"" -D turn=${turn}
+            -o ${CMAKE_CURRENT_BINARY_DIR}/interference_${motor}_${turn}.stl
+            ${mechanics_dir}/scad/checks/interference.scad)
+  set_tests_properties(mechanics_interference_${motor}_${turn} PROPERTIES LABELS "mechanics;slow"
+    TIMEOUT 600 PASS_REGULAR_EXPRESSION "Current top level object is empty"
+    FAIL_REGULAR_EXPRESSION "WARNING:|ERROR:")
+endforeach()
