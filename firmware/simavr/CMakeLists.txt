@@ -12,6 +12,7 @@ set(SCANNER_HAVE_SIMAVR ON PARENT_SCOPE)
 
 add_library(turntable_simavr STATIC
   simulated_board.cpp
+  board_wiring.cpp
   pty_bridge.cpp
   signals.cpp
   wire_console.cpp)

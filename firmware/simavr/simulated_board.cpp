@@ -1,8 +1,6 @@
 #include "simulated_board.h"
 
-#include <avr_adc.h>
 #include <avr_ioport.h>
-#include <avr_timer.h>
 #include <avr_uart.h>
 #include <sim_avr.h>
 #include <sim_elf.h>
@@ -17,37 +15,15 @@
 #include <stdexcept>
 #include <thread>
 
+#include "atmega328p.h"
+
 namespace avrsim {
+
+using namespace chip;
+
 namespace {
 
-// ATmega328P data-space addresses (datasheet, "Register Summary"): simavr has no header for them.
-constexpr uint16_t kPortb = 0x25;
-constexpr uint16_t kPind = 0x29;
-constexpr uint16_t kPortd = 0x2B;
-constexpr uint16_t kMcusr = 0x54;
-constexpr uint16_t kTccr2a = 0xB0;
-constexpr uint16_t kUcsr0a = 0xC0;
-constexpr uint16_t kUcsr0b = 0xC1;
-constexpr uint16_t kUbrr0l = 0xC4;
-constexpr uint16_t kUbrr0h = 0xC5;
-constexpr uint8_t kU2x0 = 1 << 1;
-constexpr uint8_t kRxen0 = 1 << 4;
-constexpr uint8_t kExtrf = 1 << 1;
-constexpr uint8_t kCom2aMask = 0xC0;
-constexpr uint8_t kCom2bMask = 0x30;
-
-// Pins of firmware/src/avr/cpu_map.h.
-constexpr int kCoilShift = 1;  // IN1..IN4 on PC1..PC4
-constexpr int kEnaPortBBit = 3;
-constexpr int kEnbPortDBit = 3;
-constexpr int kLedPortBBit = 5;
-constexpr uint8_t kInputBits[] = {2, 4, 5, 6};  // Input order: encoder A, B, home, e-stop
-constexpr uint8_t kInputMask = (1 << 2) | (1 << 4) | (1 << 5) | (1 << 6);
-
-constexpr uint32_t kFlashBytes = 32768;
 constexpr uint64_t kSliceCycles = 4096;  // between UART feeding, pacing and run_until checks
-
-SimulatedBoard* board_of(void* param) { return static_cast<SimulatedBoard*>(param); }
 
 // simavr's messages: errors and warnings go to stderr, traces and UART echo are dropped.
 void log_to_stderr(avr_t*, const int level, const char* format, va_list args) {
@@ -79,11 +55,6 @@ void free_firmware(elf_firmware_t* f) {
 // LeakSanitizer reads this hook: avr_terminate() does not free the IRQ tables that libsimavr
 // allocates, a leak of the library (one per board) and not of the harness.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libsimavr.so\n"; }
-
-const char* output_name(Output pin) {
-  static const char* const names[kOutputCount] = {"IN1", "IN2", "IN3", "IN4", "ENA", "ENB", "LED"};
-  return names[static_cast<int>(pin)];
-}
 
 const char* reset_cause_name(ResetCause cause) {
   switch (cause) {
@@ -129,75 +100,6 @@ SimulatedBoard::~SimulatedBoard() {
   if (!avr_) return;
   avr_terminate(avr_);
   std::free(avr_);
-}
-
-void SimulatedBoard::install_hooks() {
-  avr_->custom.data = this;
-  core_reset_ = avr_->reset;
-  avr_->reset = on_core_reset;
-
-  uint32_t uart_flags = 0;  // no stdio echo, no usleep when the firmware polls UCSR0A
-  avr_ioctl(avr_, AVR_IOCTL_UART_SET_FLAGS('0'), &uart_flags);
-  avr_irq_register_notify(
-      avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
-      [](avr_irq_t*, uint32_t value, void* param) {
-        SimulatedBoard* self = board_of(param);
-        const uint64_t start = std::max<uint64_t>(self->avr_->cycle, self->tx_wire_free_at_);
-        self->tx_wire_free_at_ = start + self->uart_byte_cycles();
-        ++self->events_;
-        for (auto& listener : self->uart_output_) {
-          listener(self->tx_wire_free_at_, static_cast<uint8_t>(value));
-        }
-      },
-      this);
-
-  // Coils: the whole PORTC register, so that one write of four bits is one change.
-  avr_irq_register_notify(
-      avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('C'), IOPORT_IRQ_REG_PORT),
-      [](avr_irq_t*, uint32_t value, void* param) {
-        board_of(param)->set_coils(static_cast<uint8_t>((value >> kCoilShift) & 0x0F));
-      },
-      this);
-  // ENA and ENB follow the port latch only while Timer2 has them disconnected; simavr also
-  // pushes the latch onto a connected pin whenever the port is written, which is ignored here.
-  avr_irq_register_notify(
-      avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_REG_PORT),
-      [](avr_irq_t*, uint32_t value, void* param) {
-        SimulatedBoard* self = board_of(param);
-        self->set_output(Output::kLed, (value >> kLedPortBBit) & 1);
-        if ((self->avr_->data[kTccr2a] & kCom2aMask) == 0) {
-          self->set_output(Output::kEna, (value >> kEnaPortBBit) & 1);
-        }
-      },
-      this);
-  avr_irq_register_notify(
-      avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_REG_PORT),
-      [](avr_irq_t*, uint32_t value, void* param) {
-        SimulatedBoard* self = board_of(param);
-        if ((self->avr_->data[kTccr2a] & kCom2bMask) == 0) {
-          self->set_output(Output::kEnb, (value >> kEnbPortDBit) & 1);
-        }
-      },
-      this);
-  avr_irq_register_notify(
-      avr_io_getirq(avr_, AVR_IOCTL_TIMER_GETIRQ('2'), TIMER_IRQ_OUT_COMP + AVR_TIMER_COMPA),
-      [](avr_irq_t*, uint32_t value, void* param) {
-        board_of(param)->set_output(Output::kEna, (value & 0xFF) != 0);
-      },
-      this);
-  avr_irq_register_notify(
-      avr_io_getirq(avr_, AVR_IOCTL_TIMER_GETIRQ('2'), TIMER_IRQ_OUT_COMP + AVR_TIMER_COMPB),
-      [](avr_irq_t*, uint32_t value, void* param) {
-        board_of(param)->set_output(Output::kEnb, (value & 0xFF) != 0);
-      },
-      this);
-
-  avr_ioport_external_t pull{};
-  pull.name = 'D';
-  pull.mask = kInputMask;
-  pull.value = inputs_port_d_;
-  avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('D'), &pull);
-  apply_inputs();
 }
 
 void SimulatedBoard::on_core_reset(avr_t* avr) {
@@ -264,13 +166,6 @@ bool SimulatedBoard::run_until(const std::function<bool()>& done, uint64_t max_c
   return false;
 }
 
-// When Timer2 lets go of OC2A or OC2B, the pin shows its port latch again.
-void SimulatedBoard::follow_timer2_outputs() {
-  tccr2a_ = avr_->data[kTccr2a];
-  if ((tccr2a_ & kCom2aMask) == 0) set_output(Output::kEna, (avr_->data[kPortb] >> kEnaPortBBit) & 1);
-  if ((tccr2a_ & kCom2bMask) == 0) set_output(Output::kEnb, (avr_->data[kPortd] >> kEnbPortDBit) & 1);
-}
-
 void SimulatedBoard::pace() {
   if (!realtime_) return;
   const int64_t due_ns = realtime_start_ns_ + static_cast<int64_t>(
@@ -302,54 +197,6 @@ uint32_t SimulatedBoard::uart_byte_cycles() const {
   const uint32_t ubrr = avr_->data[kUbrr0l] | ((avr_->data[kUbrr0h] & 0x0F) << 8);
   const uint32_t cycles_per_bit = (ubrr + 1) * ((avr_->data[kUcsr0a] & kU2x0) ? 8 : 16);
   return cycles_per_bit * 10;  // start, 8 data bits, stop (8N1, the protocol's framing)
-}
-
-void SimulatedBoard::set_output(Output pin, bool level) {
-  bool& current = levels_[static_cast<int>(pin)];
-  if (current == level) return;
-  current = level;
-  ++events_;
-  const PinEdge edge{avr_->cycle, pin, level};
-  for (auto& listener : edge_) listener(edge);
-}
-
-void SimulatedBoard::set_coils(uint8_t coils) {
-  if (coils == this->coils()) return;
-  for (int i = 0; i < 4; ++i) set_output(static_cast<Output>(i), (coils >> i) & 1);
-  for (auto& listener : coil_) listener(avr_->cycle, coils);
-}
-
-uint8_t SimulatedBoard::coils() const {
-  uint8_t bits = 0;
-  for (int i = 0; i < 4; ++i) bits |= static_cast<uint8_t>(levels_[i] << i);
-  return bits;
-}
-
-void SimulatedBoard::set_input(Input input, bool level) {
-  const uint8_t bit = static_cast<uint8_t>(1u << kInputBits[static_cast<int>(input)]);
-  inputs_port_d_ = static_cast<uint8_t>(level ? (inputs_port_d_ | bit) : (inputs_port_d_ & ~bit));
-  avr_ioport_external_t pull{};
-  pull.name = 'D';
-  pull.mask = kInputMask;
-  pull.value = inputs_port_d_;
-  avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('D'), &pull);
-  apply_inputs();
-}
-
-bool SimulatedBoard::input(Input input) const {
-  return (inputs_port_d_ >> kInputBits[static_cast<int>(input)]) & 1;
-}
-
-// Drives each input pin's IRQ: sets the PIN bit and raises pin-change and INT0 interrupts.
-void SimulatedBoard::apply_inputs() {
-  for (uint8_t bit : kInputBits) {
-    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), bit), (inputs_port_d_ >> bit) & 1);
-  }
-}
-
-void SimulatedBoard::set_adc_millivolts(uint8_t channel, uint32_t millivolts) {
-  if (channel > 7) throw std::invalid_argument("the ATmega328P has ADC channels 0..7");
-  avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_ADC0 + channel), millivolts);
 }
 
 void SimulatedBoard::reset() {
