@@ -1,0 +1,165 @@
+#include "mvs/dense.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+
+#include "cloud/ply.h"
+#include "sfm/colmap_model.h"
+#include "util/process.h"
+
+namespace mvs {
+namespace fs = std::filesystem;
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Undistorts the SfM masks exactly as the images: image_undistorter run on links named as the
+// images. Returns false when the workspace has no masks.
+bool undistort_masks(const DenseOptions& o, sfm::ColmapRunner& colmap,
+                     const std::vector<std::string>& names) {
+  const fs::path masks = o.workspace / "masks";
+  if (!fs::is_directory(masks)) return false;
+  const fs::path links = o.workspace / "dense-mask-links", out = o.workspace / "dense-masks";
+  fs::remove_all(links);
+  fs::remove_all(out);
+  for (const std::string& name : names) {
+    const fs::path mask = masks / (name + ".png");
+    if (!fs::exists(mask)) throw std::runtime_error("mask " + mask.string() + " is missing");
+    fs::create_directories((links / name).parent_path());
+    fs::create_symlink(fs::absolute(mask), links / name);
+  }
+  colmap.run("dense_masks", "image_undistorter",
+             {"--image_path", links.string(), "--input_path", (o.workspace / "sparse").string(),
+              "--output_path", out.string(), "--output_type", "COLMAP", "--max_image_size",
+              std::to_string(o.max_image_size)});
+  fs::remove_all(o.workspace / "dense" / "masks");
+  fs::rename(out / "images", o.workspace / "dense" / "masks");
+  fs::remove_all(links);
+  fs::remove_all(out);
+  return true;
+}
+
+}  // namespace
+
+int poisson_trim_for(size_t points) {
+  if (points < 20000) return 0;
+  if (points < 200000) return 4;
+  return 7;
+}
+
+bool colmap_has_cuda(const std::string& colmap) {
+  const auto result = util::run_process({colmap, "-h"});
+  return result && result->output.find("without CUDA") == std::string::npos &&
+         result->output.find("with CUDA") != std::string::npos;
+}
+
+DenseResult run_dense(const DenseOptions& o, const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path sparse = o.workspace / "sparse", dense = o.workspace / "dense";
+  if (!sfm::has_binary_model(sparse)) {
+    throw std::runtime_error("no sparse model in " + sparse.string() +
+                             ": run the sparse reconstruction first");
+  }
+  if (!fs::is_directory(o.image_dir)) {
+    throw std::runtime_error("image folder " + o.image_dir.string() + " does not exist");
+  }
+  sfm::ColmapRunner colmap(o.workspace / "logs", progress, o.colmap);
+  std::vector<std::string> names;
+  for (const auto& [id, image] : sfm::read_binary_model(sparse).images) names.push_back(image.name);
+  fs::remove_all(dense);
+  colmap.run("dense_undistort", "image_undistorter",
+             {"--image_path", o.image_dir.string(), "--input_path", sparse.string(),
+              "--output_path", dense.string(), "--output_type", "COLMAP", "--max_image_size",
+              std::to_string(o.max_image_size)});
+  undistort_masks(o, colmap, names);
+
+  DenseResult result;
+  const bool cuda = o.colmap_cuda ? *o.colmap_cuda : colmap_has_cuda(o.colmap);
+  std::vector<sfm::StageTiming> own;
+  if (cuda) {
+    result.engine = "colmap-patch_match_stereo";
+    colmap.run("dense_patch_match", "patch_match_stereo",
+               {"--workspace_path", dense.string(), "--workspace_format", "COLMAP",
+                "--PatchMatchStereo.geom_consistency", "true"});
+  } else {
+    result.engine = "cpu-patchmatch";
+    const auto mvs_start = std::chrono::steady_clock::now();
+    result.mvs = run_mvs(dense, o.mvs, progress);
+    own.push_back({"dense_cpu_patchmatch", since(mvs_start), {}});
+  }
+  const fs::path fused = dense / "fused.ply";
+  colmap.run("dense_fusion", "stereo_fusion",
+             {"--workspace_path", dense.string(), "--workspace_format", "COLMAP", "--input_type",
+              "geometric", "--output_path", fused.string(), "--StereoFusion.num_threads",
+              std::to_string(o.threads)});
+  const cloud::PointCloud raw = cloud::read_ply_cloud(fused);
+  result.fused_points = raw.size();
+  if (raw.empty()) {
+    throw std::runtime_error("stereo_fusion fused no point (" + fused.string() +
+                             " is empty): the depth maps do not agree between views");
+  }
+  const auto clean_start = std::chrono::steady_clock::now();
+  const cloud::PointCloud cleaned = cloud::clean(raw, o.clean, &result.clean);
+  own.push_back({"dense_cleanup", since(clean_start), {}});
+  result.cloud = o.workspace / "cloud.ply";
+  cloud::write_ply(cleaned, result.cloud);
+  if (progress) progress("cloud: " + std::to_string(cleaned.size()) + " points in " +
+                         result.cloud.string());
+  if (o.mesh) {
+    const int trim = o.mesh_trim ? *o.mesh_trim : poisson_trim_for(cleaned.size());
+    const fs::path mesh = o.workspace / "mesh.ply";
+    colmap.run("dense_mesh", "poisson_mesher",
+               {"--input_path", result.cloud.string(), "--output_path", mesh.string(),
+                "--PoissonMeshing.trim", std::to_string(trim), "--PoissonMeshing.num_threads",
+                std::to_string(o.threads)});
+    result.mesh = mesh;
+  }
+  result.stages = colmap.timings();
+  result.stages.insert(result.stages.end(), own.begin(), own.end());
+  result.seconds = since(start);
+  return result;
+}
+
+void add_dense_metrics(const DenseResult& r, const fs::path& path) {
+  nlohmann::json all = nlohmann::json::object();
+  if (fs::exists(path)) {
+    std::ifstream in(path);
+    all = nlohmann::json::parse(in, nullptr, false);
+    if (all.is_discarded() || !all.is_object()) {
+      throw std::runtime_error(path.string() + " is not a JSON object: not overwritten");
+    }
+  }
+  nlohmann::json dense = {{"engine", r.engine},
+                          {"fused_points", r.fused_points},
+                          {"cloud", r.cloud.string()},
+                          {"total_seconds", r.seconds},
+                          {"eps", r.clean.eps}};
+  if (r.mesh) dense["mesh"] = r.mesh->string();
+  if (r.mvs.views) {
+    dense["mvs"] = {{"views", r.mvs.views},
+                    {"seconds", r.mvs.seconds},
+                    {"seconds_per_view", r.mvs.seconds_per_view},
+                    {"depth_pixels", r.mvs.depth_pixels}};
+  }
+  for (const auto& step : r.clean.steps) {
+    dense["cleanup"].push_back({{"step", step.name},
+                                {"points_before", step.before},
+                                {"points_after", step.after},
+                                {"seconds", step.seconds},
+                                {"detail", step.detail}});
+  }
+  for (const auto& stage : r.stages) {
+    dense["stages"].push_back({{"name", stage.name}, {"seconds", stage.seconds}});
+  }
+  all["dense"] = dense;
+  std::ofstream out(path, std::ios::trunc);
+  out << all.dump(2) << '\n';
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace mvs

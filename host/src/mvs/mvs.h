@@ -1,0 +1,36 @@
+// The whole CPU MVS over an undistorted workspace: neighbour choice, PatchMatch per view, the
+// geometric-consistency pass, and depth/normal maps in COLMAP's layout for stereo_fusion:
+// stereo/{depth,normal}_maps/<image>.{photometric,geometric}.bin.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "mvs/consistency.h"
+#include "mvs/patch_match.h"
+#include "mvs/view_selection.h"
+
+namespace mvs {
+
+struct MvsOptions {
+  PatchMatchOptions patch_match;
+  SelectionOptions selection;
+  ConsistencyOptions consistency;
+};
+
+struct MvsSummary {
+  size_t views = 0;
+  double seconds = 0;
+  double seconds_per_view = 0;  // PatchMatch only
+  size_t depth_pixels = 0;      // after the geometric pass, over all views
+};
+
+using Progress = std::function<void(const std::string&)>;
+
+// Runs on <dense_root> (images/, sparse/, optional masks/). Throws std::runtime_error with a
+// message for the user when the workspace is missing or unusable.
+MvsSummary run_mvs(const std::filesystem::path& dense_root, const MvsOptions& options,
+                   const Progress& progress);
+
+}  // namespace mvs

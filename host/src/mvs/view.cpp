@@ -1,0 +1,83 @@
+#include "mvs/view.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <map>
+#include <stdexcept>
+
+#include "sfm/colmap_model.h"
+
+namespace mvs {
+
+Eigen::Vector3f View::project(const Eigen::Vector3f& world) const {
+  const Eigen::Vector3f c = K * (R * world + t);
+  return {c.x() / c.z(), c.y() / c.z(), c.z()};
+}
+
+namespace {
+
+Eigen::Matrix3f pinhole(const sfm::Camera& camera) {
+  const std::vector<double>& p = camera.params;
+  Eigen::Matrix3f K = Eigen::Matrix3f::Identity();
+  if (camera.model == sfm::CameraModel::kSimplePinhole) {
+    K << p[0], 0, p[1], 0, p[0], p[2], 0, 0, 1;
+  } else if (camera.model == sfm::CameraModel::kPinhole) {
+    K << p[0], 0, p[2], 0, p[1], p[3], 0, 0, 1;
+  } else {
+    throw std::runtime_error("camera " + std::to_string(camera.id) + " is " +
+                             sfm::camera_model_name(camera.model) +
+                             ", not a pinhole: the dense workspace must be undistorted");
+  }
+  return K;
+}
+
+}  // namespace
+
+Workspace load_workspace(const std::filesystem::path& root) {
+  const auto sparse = root / "sparse";
+  if (!sfm::has_binary_model(sparse)) {
+    throw std::runtime_error("no undistorted model in " + sparse.string() +
+                             " (run colmap image_undistorter first)");
+  }
+  const sfm::Model model = sfm::read_binary_model(sparse);
+  Workspace ws;
+  ws.root = root;
+  std::map<uint64_t, uint32_t> point_index;
+  for (const auto& [id, point] : model.points) {
+    point_index[id] = static_cast<uint32_t>(ws.points.size());
+    ws.points.push_back(point.xyz.cast<float>());
+  }
+  ws.point_views.resize(ws.points.size());
+  const bool has_masks = std::filesystem::is_directory(root / "masks");
+  for (const auto& [id, image] : model.images) {
+    View view;
+    view.name = image.name;
+    view.K = pinhole(model.cameras.at(image.camera_id));
+    view.R = image.rotation.toRotationMatrix().cast<float>();
+    view.t = image.translation.cast<float>();
+    const auto path = root / "images" / image.name;
+    const cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+    if (bgr.empty()) throw std::runtime_error(path.string() + ": missing or not an image");
+    bgr.convertTo(view.gray, CV_32F, 1.0 / 255);
+    if (has_masks) {
+      const auto mask_path = root / "masks" / image.name;
+      const cv::Mat mask = cv::imread(mask_path.string(), cv::IMREAD_GRAYSCALE);
+      if (mask.empty()) throw std::runtime_error(mask_path.string() + ": missing mask");
+      if (mask.size() != bgr.size()) throw std::runtime_error(mask_path.string() + ": wrong size");
+      view.mask = mask > 127;
+    }
+    for (const sfm::Observation& obs : image.observations) {
+      if (obs.point3d_id == sfm::Observation::kNoPoint) continue;
+      const auto found = point_index.find(obs.point3d_id);
+      if (found == point_index.end()) continue;
+      view.point_ids.push_back(found->second);
+      ws.point_views[found->second].push_back(static_cast<uint32_t>(ws.views.size()));
+    }
+    ws.views.push_back(std::move(view));
+  }
+  if (ws.views.size() < 2) throw std::runtime_error("the dense workspace has fewer than 2 views");
+  return ws;
+}
+
+}  // namespace mvs
