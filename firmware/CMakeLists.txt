@@ -15,6 +15,7 @@ set(CORE_SOURCES
   src/command.cpp
   src/config_command.cpp
   src/dcmotor.cpp
+  src/drive.cpp
   src/firmware.cpp
   src/homing.cpp
   src/machine.cpp

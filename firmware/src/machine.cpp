@@ -1,13 +1,11 @@
 #include "machine.h"
 
-#include "dcmotor.h"
+#include "drive.h"
 #include "hal.h"
 #include "homing.h"
-#include "planner.h"
 #include "report.h"
 #include "safety.h"
 #include "settings.h"
-#include "stepper.h"
 
 namespace machine {
 namespace {
@@ -32,43 +30,18 @@ uint32_t since;        // settle start, or last activity for the idle timeout
 uint32_t last_report;  // last @pos
 uint32_t last_manual;
 
-bool dc() {
-  return settings::config.motor == settings::kDc;
-}
-
-bool at_rest() {
-  return dc() ? dcmotor::at_rest() : !planner::active() && !stepper::running();
-}
-
 void energize_run() {
   energized = true;
-  if (!dc()) stepper::energize(settings::config.run_duty);
 }
 
 void start_move(int32_t target) {
   energize_run();
-  if (dc()) {
-    dcmotor::move_to(target);
-  } else {
-    planner::move(target - stepper::position());
-  }
+  drive::move_to(target);
 }
 
 void start_spin(int32_t v) {
   energize_run();
-  if (dc()) {
-    dcmotor::spin(v);
-  } else {
-    planner::spin(v);
-  }
-}
-
-void stop_motion() {
-  if (dc()) {
-    dcmotor::stop();
-  } else {
-    planner::stop();
-  }
+  drive::spin(v);
 }
 
 void begin(State s, bool has_seq, uint16_t seq) {
@@ -93,7 +66,7 @@ void finish() {
   report::send_event();
   current = State::kIdle;
   since = hal::millis();
-  if (energized && !dc()) stepper::energize(settings::config.hold_duty);
+  if (energized) drive::hold(true);
 }
 
 void report_position(uint32_t now) {
@@ -121,15 +94,10 @@ void poll_homing() {
   }
   if (r == homing::Result::kFound && spin_speed != 0) {
     spin_speed = 0;
-    stop_motion();
+    drive::stop();
   }
-  if (r == homing::Result::kFound && at_rest()) {
-    const int32_t from_edge = position() - homing::edge_position();
-    if (dc()) {
-      dcmotor::set_position(from_edge);
-    } else {
-      stepper::set_position(from_edge);
-    }
+  if (r == homing::Result::kFound && drive::at_rest()) {
+    drive::set_position(position() - homing::edge_position());
     is_homed = true;
     sync_target();
     settle();
@@ -140,15 +108,15 @@ void poll_manual(uint32_t now) {
   if (now - last_manual < kManualPeriodMs) return;
   last_manual = now;
   const uint16_t pot = hal::read_pot();
-  if (dc() && !dcmotor::has_encoder()) {
-    dcmotor::drive_duty(pot < kPotDeadband ? 0 : static_cast<int16_t>(pot >> 2));
+  if (!drive::can_position()) {
+    drive::run_duty(pot < kPotDeadband ? 0 : static_cast<int16_t>(pot >> 2));
     return;
   }
   const int32_t v = pot < kPotDeadband ? 0 : settings::config.max_speed * pot / 1023;
   if (v == spin_speed) return;
   spin_speed = v;
   if (v == 0) {
-    stop_motion();
+    drive::stop();
   } else {
     start_spin(v);
   }
@@ -166,10 +134,7 @@ void init() {
   target_units = 0;
   target_angle = 0;
   since = last_report = last_manual = hal::millis();
-  stepper::init();
-  planner::init();
-  dcmotor::init();
-  stepper::energize(0);
+  drive::init();
 }
 
 State state() {
@@ -177,11 +142,11 @@ State state() {
 }
 
 int32_t position() {
-  return dc() ? dcmotor::position() : stepper::position();
+  return drive::position();
 }
 
 int32_t speed() {
-  return dc() ? dcmotor::speed() : planner::speed();
+  return drive::speed();
 }
 
 bool outputs_on() {
@@ -193,7 +158,7 @@ bool homed() {
 }
 
 int32_t uncertainty_mdeg() {
-  return dc() ? dcmotor::uncertainty_mdeg() : 0;
+  return drive::uncertainty_mdeg();
 }
 
 int32_t target_mdeg() {
@@ -218,7 +183,7 @@ proto::Error motion_refusal() {
 proto::Error move_to(int32_t units, int32_t mdeg, bool has_seq, uint16_t seq) {
   const proto::Error refusal = motion_refusal();
   if (refusal != proto::Error::kNone) return refusal;
-  if (dc() && !dcmotor::has_encoder()) return proto::Error::kNotSupported;
+  if (!drive::can_position()) return proto::Error::kNotSupported;
   const int64_t distance = static_cast<int64_t>(units) - position();
   if (distance > 2147483647LL || distance < -2147483647LL) return proto::Error::kOutOfRange;
   target_units = units;
@@ -260,7 +225,7 @@ proto::Error stop() {
   }
   cancelled = current != State::kSpinning;
   spin_speed = 0;
-  stop_motion();
+  drive::stop();
   return proto::Error::kNone;
 }
 
@@ -291,22 +256,14 @@ proto::Error outputs(bool on) {
   if (state() != State::kIdle && state() != State::kAlarm) return proto::Error::kWrongState;
   energized = on;
   since = hal::millis();
-  if (dc()) {
-    if (!on) dcmotor::release();
-  } else {
-    stepper::energize(on ? settings::config.hold_duty : 0);
-  }
+  drive::hold(on);
   return proto::Error::kNone;
 }
 
 proto::Error zero() {
   if (state() == State::kAlarm) return proto::Error::kAlarmLocked;
   if (state() != State::kIdle) return proto::Error::kWrongState;
-  if (dc()) {
-    dcmotor::set_position(0);
-  } else {
-    stepper::set_position(0);
-  }
+  drive::set_position(0);
   target_units = target_angle = 0;
   return proto::Error::kNone;
 }
@@ -321,7 +278,7 @@ void hold() {
   held_from = s;
   current = State::kHold;
   resume_pending = false;
-  stop_motion();
+  drive::stop();
 }
 
 void resume() {
@@ -329,14 +286,7 @@ void resume() {
 }
 
 void halt() {
-  stepper::abort();
-  planner::init();
-  if (dc()) {
-    dcmotor::halt();
-    dcmotor::release();
-  } else {
-    stepper::energize(0);
-  }
+  drive::halt();
   energized = false;
   is_homed = false;
   spin_speed = 0;
@@ -347,25 +297,21 @@ void halt() {
 
 void poll() {
   if (safety::alarm() != proto::Alarm::kNone) return;
-  if (dc()) {
-    if (!dcmotor::poll()) {
-      safety::raise(proto::Alarm::kStall);
-      return;
-    }
-  } else {
-    planner::fill();
+  if (!drive::poll()) {
+    safety::raise(proto::Alarm::kStall);
+    return;
   }
   const uint32_t now = hal::millis();
   switch (current) {
     case State::kMoving:
-      if (at_rest()) settle();
+      if (drive::at_rest()) settle();
       break;
     case State::kSettling:
       if (now - since >= settings::config.settle_ms) finish();
       break;
     case State::kSpinning:
       report_position(now);
-      if (spin_speed == 0 && at_rest()) {
+      if (spin_speed == 0 && drive::at_rest()) {
         sync_target();
         settle();
       }
@@ -378,7 +324,7 @@ void poll() {
       poll_homing();
       break;
     case State::kHold:
-      if (resume_pending && at_rest()) {
+      if (resume_pending && drive::at_rest()) {
         resume_pending = false;
         current = held_from;
         if (held_from == State::kManual) spin_speed = 0;  // the next pot reading restarts it
