@@ -87,3 +87,11 @@ foreach(check stepper:120 dc:315)
     TIMEOUT 600 PASS_REGULAR_EXPRESSION "Current top level object is empty"
     FAIL_REGULAR_EXPRESSION "WARNING:|ERROR:")
 endforeach()
+# The check can fail: the pinion half a tooth out of phase collides with the gear.
+add_test(NAME mechanics_interference_shows_a_tooth_collision
+  COMMAND ${CMAKE_COMMAND} -E env OPENSCADPATH=${MECHANICS_GENERATED_DIR}
+          ${OPENSCAD} -D gears_only=true -D turn=0 -D "phase_error=180/gear_motor_teeth"
+          -o ${CMAKE_CURRENT_BINARY_DIR}/interference_collision.stl
+          ${mechanics_dir}/scad/checks/interference.scad)
+set_tests_properties(mechanics_interference_shows_a_tooth_collision PROPERTIES LABELS mechanics
+  TIMEOUT 300 PASS_REGULAR_EXPRESSION "Volumes: +[2-9]" FAIL_REGULAR_EXPRESSION "top level object is empty|ERROR:")

@@ -36,10 +36,10 @@ module drive_bracket(motor) {
 
 // The pinion, in mesh with the platter gear turned by `turn` degrees: half a tooth puts a
 // pinion tooth in a gap of the ring at the line of centres; it turns the other way, gear_ratio
-// times as far.
-module drive_pinion(motor, turn) {
+// times as far. `phase_error` (degrees) turns it out of mesh, for the test that shows it.
+module drive_pinion(motor, turn, phase_error = 0) {
   rotate(motor_angle) translate([gear_centre_distance, 0, 0])
-    rotate(180 / gear_motor_teeth - turn * gear_ratio) flipped(pinion_top_z)
+    rotate(180 / gear_motor_teeth - turn * gear_ratio + phase_error) flipped(pinion_top_z)
       if (motor == "dc") pinion_dc(); else pinion_stepper();
 }
 
