@@ -38,6 +38,8 @@ constexpr uint32_t kFlashBytes = 32768;
 }  // namespace chip
 
 // The board behind a libsimavr callback's parameter.
-inline SimulatedBoard* board_of(void* param) { return static_cast<SimulatedBoard*>(param); }
+inline SimulatedBoard* board_of(void* param) {
+  return static_cast<SimulatedBoard*>(param);
+}
 
 }  // namespace avrsim

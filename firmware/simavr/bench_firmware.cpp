@@ -38,8 +38,9 @@ struct Rig {
   // Half-step mode at this speed and acceleration, no settle time.
   void configure(int max_speed, int accel) {
     for (const std::string& setting :
-         {std::string("motor=0"), std::string("step_mode=2"), "max_speed=" + std::to_string(max_speed),
-          "accel=" + std::to_string(accel), std::string("settle_ms=0")}) {
+         {std::string("motor=0"), std::string("step_mode=2"),
+          "max_speed=" + std::to_string(max_speed), "accel=" + std::to_string(accel),
+          std::string("settle_ms=0")}) {
       ok("SET " + setting);
     }
   }
@@ -115,15 +116,18 @@ Rtt round_trip(const std::string& elf) {
     if (!reply || reply->word() != "ok") {
       throw std::runtime_error("STATUS got " + (reply ? reply->raw : std::string("no reply")));
     }
-    ms.push_back(static_cast<double>(reply->cycle - *rig.console.sent_at(seq)) * 1000.0 / avrsim::kCpuHz);
+    ms.push_back(static_cast<double>(reply->cycle - *rig.console.sent_at(seq)) * 1000.0 /
+                 avrsim::kCpuHz);
   }
   std::sort(ms.begin(), ms.end());
   return Rtt{ms[ms.size() / 2], ms[ms.size() * 99 / 100]};
 }
 
-// Flash (.text + .data) and static RAM (.data + .bss + .noinit), as firmware/cmake/check-size.cmake.
+// Flash (.text + .data) and static RAM (.data + .bss + .noinit), as
+// firmware/cmake/check-size.cmake.
 std::map<std::string, long> image_size(const std::string& avr_size, const std::string& elf) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((avr_size + " -A '" + elf + "'").c_str(), "r"), pclose);
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((avr_size + " -A '" + elf + "'").c_str(), "r"),
+                                             pclose);
   if (!pipe) throw std::runtime_error("cannot run " + avr_size);
   std::map<std::string, long> sections;
   char name[64];
@@ -142,12 +146,14 @@ class Report {
   // A figure with its target: ratio = value / target (above 1 is better for rates, worse for
   // jitter, latency and size; the `better` word says which).
   void figure(const std::string& name, double value, double target, const char* better) {
-    std::printf("%s=%.6g\ntarget_%s=%.6g\nratio_%s=%.3f\n", name.c_str(), value, name.c_str(), target,
-                name.c_str(), value / target);
+    std::printf("%s=%.6g\ntarget_%s=%.6g\nratio_%s=%.3f\n", name.c_str(), value, name.c_str(),
+                target, name.c_str(), value / target);
     const bool met = std::string(better) == "higher" ? value >= target : value <= target;
     std::printf("meets_%s=%s\n", name.c_str(), met ? "yes" : "no");
   }
-  void value(const std::string& name, double value) { std::printf("%s=%.6g\n", name.c_str(), value); }
+  void value(const std::string& name, double value) {
+    std::printf("%s=%.6g\n", name.c_str(), value);
+  }
   void missing(const std::string& name, const std::string& why) {
     std::printf("%s=n/a\n", name.c_str());
     std::fprintf(stderr, "bench-firmware: %s: %s\n", name.c_str(), why.c_str());
@@ -162,11 +168,14 @@ class Report {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"bench-firmware: step rate, step jitter, round trip and size of the real turntable.elf"};
+  CLI::App app{
+      "bench-firmware: step rate, step jitter, round trip and size of the real turntable.elf"};
   std::string elf, avr_size = "avr-size";
   int max_speed = 30000;
   int jitter_speed = 4000;
-  app.add_option("--elf", elf, "Firmware image (turntable.elf)")->required()->check(CLI::ExistingFile);
+  app.add_option("--elf", elf, "Firmware image (turntable.elf)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--avr-size", avr_size, "avr-size program");
   app.add_option("--max-speed", max_speed, "max_speed for the step rate run (steps/s)");
   app.add_option("--jitter-speed", jitter_speed, "Constant speed of the jitter runs (steps/s)");

@@ -93,8 +93,10 @@ void SimulatedBoard::install_hooks() {
 // When Timer2 lets go of OC2A or OC2B, the pin shows its port latch again.
 void SimulatedBoard::follow_timer2_outputs() {
   tccr2a_ = avr_->data[kTccr2a];
-  if ((tccr2a_ & kCom2aMask) == 0) set_output(Output::kEna, (avr_->data[kPortb] >> kEnaPortBBit) & 1);
-  if ((tccr2a_ & kCom2bMask) == 0) set_output(Output::kEnb, (avr_->data[kPortd] >> kEnbPortDBit) & 1);
+  if ((tccr2a_ & kCom2aMask) == 0)
+    set_output(Output::kEna, (avr_->data[kPortb] >> kEnaPortBBit) & 1);
+  if ((tccr2a_ & kCom2bMask) == 0)
+    set_output(Output::kEnb, (avr_->data[kPortd] >> kEnbPortDBit) & 1);
 }
 
 void SimulatedBoard::set_output(Output pin, bool level) {
@@ -136,7 +138,8 @@ bool SimulatedBoard::input(Input input) const {
 // Drives each input pin's IRQ: sets the PIN bit and raises pin-change and INT0 interrupts.
 void SimulatedBoard::apply_inputs() {
   for (uint8_t bit : kInputBits) {
-    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), bit), (inputs_port_d_ >> bit) & 1);
+    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), bit),
+                  (inputs_port_d_ >> bit) & 1);
   }
 }
 

@@ -15,22 +15,28 @@ namespace {
 
 volatile sig_atomic_t stop_requested = 0;
 
-void request_stop(int) { stop_requested = 1; }
+void request_stop(int) {
+  stop_requested = 1;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"turntable-simavr: the turntable firmware on a simulated ATmega328P, UART0 on a pty"};
+  CLI::App app{
+      "turntable-simavr: the turntable firmware on a simulated ATmega328P, UART0 on a pty"};
   std::string elf;
   std::string link;
   std::string edges_path;
   bool fast = false;
   double seconds = 0;
   uint32_t pot_mv = 2500;
-  app.add_option("--elf", elf, "Firmware image (turntable.elf)")->required()->check(CLI::ExistingFile);
+  app.add_option("--elf", elf, "Firmware image (turntable.elf)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--pty-link", link, "Also make this path a symbolic link to the pty");
   app.add_flag("--fast", fast, "Run as fast as possible instead of in real time");
-  app.add_option("--seconds", seconds, "Stop after this much simulated time (default: until signalled)")
+  app.add_option("--seconds", seconds,
+                 "Stop after this much simulated time (default: until signalled)")
       ->check(CLI::PositiveNumber);
   app.add_option("--pot-mv", pot_mv, "Potentiometer voltage on A0 in millivolts")
       ->check(CLI::Range(0u, 5000u));

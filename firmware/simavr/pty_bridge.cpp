@@ -25,7 +25,8 @@ PtyBridge::PtyBridge(SimulatedBoard& board, const std::string& link_path) : boar
   master_ = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
   if (master_ < 0) fail("posix_openpt");
   char name[128];
-  if (grantpt(master_) != 0 || unlockpt(master_) != 0 || ptsname_r(master_, name, sizeof name) != 0) {
+  if (grantpt(master_) != 0 || unlockpt(master_) != 0 ||
+      ptsname_r(master_, name, sizeof name) != 0) {
     const std::string error = strerror(errno);
     close(master_);
     throw std::runtime_error("cannot set up the pseudo-terminal: " + error);

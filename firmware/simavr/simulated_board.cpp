@@ -54,13 +54,18 @@ void free_firmware(elf_firmware_t* f) {
 
 // LeakSanitizer reads this hook: avr_terminate() does not free the IRQ tables that libsimavr
 // allocates, a leak of the library (one per board) and not of the harness.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libsimavr.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libsimavr.so\n";
+}
 
 const char* reset_cause_name(ResetCause cause) {
   switch (cause) {
-    case ResetCause::kPowerOn: return "power-on";
-    case ResetCause::kExternal: return "external";
-    case ResetCause::kWatchdog: return "watchdog";
+    case ResetCause::kPowerOn:
+      return "power-on";
+    case ResetCause::kExternal:
+      return "external";
+    case ResetCause::kWatchdog:
+      return "watchdog";
   }
   return "?";
 }
@@ -127,7 +132,9 @@ void SimulatedBoard::after_reset() {
   for (auto& listener : reset_) listener(avr_->cycle, last_reset_cause_);
 }
 
-uint64_t SimulatedBoard::cycle() const { return avr_->cycle; }
+uint64_t SimulatedBoard::cycle() const {
+  return avr_->cycle;
+}
 
 void SimulatedBoard::set_realtime(bool on) {
   realtime_ = on;
@@ -168,8 +175,9 @@ bool SimulatedBoard::run_until(const std::function<bool()>& done, uint64_t max_c
 
 void SimulatedBoard::pace() {
   if (!realtime_) return;
-  const int64_t due_ns = realtime_start_ns_ + static_cast<int64_t>(
-      (avr_->cycle - realtime_start_cycle_) * 1000000000ULL / kCpuHz);
+  const int64_t due_ns =
+      realtime_start_ns_ +
+      static_cast<int64_t>((avr_->cycle - realtime_start_cycle_) * 1000000000ULL / kCpuHz);
   const int64_t ahead_ns = due_ns - monotonic_ns();
   if (ahead_ns > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(ahead_ns));
 }

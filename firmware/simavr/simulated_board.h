@@ -3,11 +3,16 @@
 // Single-threaded: everything happens inside the run calls, on the caller's thread.
 //
 // A simulator driving platter physics from the real binary (issue 4) uses it like this:
-//   SimulatedBoard board(elf);  PtyBridge bridge(board, link);   // UART0 on a pty
+//   SimulatedBoard board(elf);
+//   PtyBridge bridge(board, link);  // UART0 on a pty
 //   board.on_coils([&](uint64_t cycle, uint8_t in1_to_in4) { platter.coils(cycle, in1_to_in4); });
-//   board.on_edge([&](const PinEdge& e) { if (e.pin == Output::kEna) platter.ena(e.cycle, e.level); });
+//   board.on_edge([&](const PinEdge& e) { platter.enable(e.cycle, e.pin, e.level); });
 //   board.set_realtime(true);
-//   while (running) { bridge.pump(); board.run_for(kCpuHz / 1000); platter.advance(board.cycle()); }
+//   while (running) {
+//     bridge.pump();
+//     board.run_for(kCpuHz / 1000);
+//     platter.advance(board.cycle());
+//   }
 // with board.set_input(Input::kHome, ...) for the home switch and set_adc_millivolts(0, ...) for
 // the potentiometer. Cycle stamps convert to seconds as cycle / kCpuHz. This API is stable.
 #pragma once

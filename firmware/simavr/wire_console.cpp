@@ -51,7 +51,8 @@ std::optional<std::string> ReceivedLine::field(const std::string& key) const {
 }
 
 WireConsole::WireConsole(SimulatedBoard& board) : board_(board), state_(std::make_shared<State>()) {
-  board_.on_uart_output([state = state_](uint64_t cycle, uint8_t byte) { state->receive(cycle, byte); });
+  board_.on_uart_output(
+      [state = state_](uint64_t cycle, uint8_t byte) { state->receive(cycle, byte); });
   board_.on_uart_input([state = state_](uint64_t cycle, uint8_t) {
     auto first = state->first_byte_of.find(state->bytes_started++);
     if (first == state->first_byte_of.end()) return;
@@ -100,7 +101,8 @@ std::optional<ReceivedLine> WireConsole::wait_reply(uint16_t seq, double timeout
 }
 
 std::optional<ReceivedLine> WireConsole::wait_event(std::string_view word, double timeout_s) {
-  return wait_for([word](const ReceivedLine& l) { return l.framed && l.word() == word; }, timeout_s);
+  return wait_for([word](const ReceivedLine& l) { return l.framed && l.word() == word; },
+                  timeout_s);
 }
 
 std::optional<ReceivedLine> WireConsole::wait_for(
@@ -129,9 +131,13 @@ std::optional<uint64_t> WireConsole::sent_at(uint16_t seq) const {
   return it->second;
 }
 
-const std::vector<ReceivedLine>& WireConsole::lines() const { return state_->lines; }
+const std::vector<ReceivedLine>& WireConsole::lines() const {
+  return state_->lines;
+}
 
-const std::string& WireConsole::received() const { return state_->raw; }
+const std::string& WireConsole::received() const {
+  return state_->raw;
+}
 
 std::string transcript(const WireConsole& console) {
   std::string text;

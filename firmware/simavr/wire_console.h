@@ -21,12 +21,12 @@
 namespace avrsim {
 
 struct ReceivedLine {
-  uint64_t cycle = 0;     // when its line end reached the host
-  std::string raw;        // as received, without the line end
-  bool framed = false;    // the codec accepted it (checksum, syntax)
-  bool checksummed = false;  // it carried a checksum (which matched, since framed)
+  uint64_t cycle = 0;                        // when its line end reached the host
+  std::string raw;                           // as received, without the line end
+  bool framed = false;                       // the codec accepted it (checksum, syntax)
+  bool checksummed = false;                  // it carried a checksum (which matched, since framed)
   proto::Error error = proto::Error::kNone;  // why the codec rejected it
-  board::BoardLine line;  // decoded when framed
+  board::BoardLine line;                     // decoded when framed
 
   const std::string& word() const { return line.word; }
   bool is_reply() const { return framed && (line.word == "ok" || line.word == "err"); }

@@ -16,6 +16,7 @@ add_executable(simavr_tests
   motion_test.cpp
   safety_test.cpp
   outputs_test.cpp
+  inputs_test.cpp
   pty_test.cpp)
 target_link_libraries(simavr_tests PRIVATE turntable_simavr scanhost_board scanhost_serial GTest::gtest_main)
 if(SCANNER_HAVE_FIRMWARE)

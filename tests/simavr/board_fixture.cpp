@@ -20,7 +20,8 @@ int alarm_code(const avrsim::ReceivedLine& line) {
 
 void FirmwareTest::SetUp() {
   const std::string elf = firmware_elf();
-  if (elf.empty()) GTEST_SKIP() << "the AVR cross build is off (no avr-g++): no turntable.elf to run";
+  if (elf.empty())
+    GTEST_SKIP() << "the AVR cross build is off (no avr-g++): no turntable.elf to run";
   if (!std::ifstream(elf).good()) GTEST_SKIP() << "turntable.elf not built yet: " << elf;
   board = std::make_unique<avrsim::SimulatedBoard>(elf);
   console = std::make_unique<avrsim::WireConsole>(*board);
@@ -41,8 +42,9 @@ void FirmwareTest::SetUp() {
 avrsim::ReceivedLine FirmwareTest::expect_ok(const std::string& command, double timeout_s) {
   const std::optional<avrsim::ReceivedLine> reply = console->command(command, timeout_s);
   if (!reply || reply->word() != "ok") {
-    throw std::runtime_error("'" + command + "' got " + (reply ? "'" + reply->raw + "'" : "no reply") +
-                             "; received:\n" + transcript());
+    throw std::runtime_error("'" + command + "' got " +
+                             (reply ? "'" + reply->raw + "'" : "no reply") + "; received:\n" +
+                             transcript());
   }
   return *reply;
 }

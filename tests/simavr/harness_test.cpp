@@ -69,8 +69,7 @@ TEST_F(Harness, UartBytesTakeTheirWireTimeBothWays) {
   ASSERT_TRUE(echo) << avrsim::transcript(*console);
   // Echoed byte by byte: the line end is in after four byte times and out after one more.
   EXPECT_GE(echo->cycle - sent, 5u * board->uart_byte_cycles());
-  EXPECT_LT(echo->cycle - sent, 6u * board->uart_byte_cycles())
-      << avrsim::transcript(*console);
+  EXPECT_LT(echo->cycle - sent, 6u * board->uart_byte_cycles()) << avrsim::transcript(*console);
 }
 
 TEST_F(Harness, HangEndsInAWatchdogResetSeenInMcusr) {

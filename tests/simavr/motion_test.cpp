@@ -17,7 +17,8 @@ TEST_F(Motion, MoveSendsDoneAfterTheStepsAndTheSettleTime) {
   configure_stepper(2000, 20000, 100);
   const uint16_t seq = console->send("MOVE steps=400");
   const auto ok = console->wait_reply(seq, 0.05);
-  ASSERT_TRUE(ok && ok->word() == "ok") << "MOVE must be answered before it moves:\n" << transcript();
+  ASSERT_TRUE(ok && ok->word() == "ok") << "MOVE must be answered before it moves:\n"
+                                        << transcript();
   const avrsim::ReceivedLine done = expect_event("@done", 2.0);
   EXPECT_EQ(done.line.seq, seq) << done.raw;
   EXPECT_EQ(done.field("pos"), "400") << done.raw;
@@ -26,7 +27,8 @@ TEST_F(Motion, MoveSendsDoneAfterTheStepsAndTheSettleTime) {
   EXPECT_EQ(std::abs(steps.position_half_steps()), 400);
   EXPECT_EQ(steps.steps().size(), 400u);
   EXPECT_EQ(steps.bad_transitions(), 0u);
-  for (const auto& step : steps.steps()) ASSERT_EQ(std::abs(step.half_steps), 1) << "half-step mode";
+  for (const auto& step : steps.steps())
+    ASSERT_EQ(std::abs(step.half_steps), 1) << "half-step mode";
   const uint64_t last_step = steps.steps().back().cycle;
   EXPECT_GE(done.cycle - last_step, 100 * kCyclesPerMs) << "@done before the settle time";
   EXPECT_LE(done.cycle - last_step, 130 * kCyclesPerMs) << "@done long after the settle time";
@@ -48,7 +50,8 @@ TEST_F(Motion, FullStepModeEnergisesTwoPhasesPerStep) {
   EXPECT_EQ(done.field("pos"), "50") << done.raw;
   EXPECT_EQ(steps.steps().size(), 50u);
   EXPECT_EQ(std::abs(steps.position_half_steps()), 100);
-  for (const auto& step : steps.steps()) ASSERT_EQ(std::abs(step.half_steps), 2) << "full-step mode";
+  for (const auto& step : steps.steps())
+    ASSERT_EQ(std::abs(step.half_steps), 2) << "full-step mode";
 }
 
 TEST_F(Motion, MoveByDegreesRoundsToTheNearestStep) {
@@ -60,7 +63,8 @@ TEST_F(Motion, MoveByDegreesRoundsToTheNearestStep) {
       << transcript();
   // Half-steps per platter turn, through the gear ratio.
   const double per_turn = 2.0 * std::stoi(*rev.field("steps_rev")) *
-                          std::stoi(*ring.field("gear_platter")) / std::stoi(*pinion.field("gear_motor"));
+                          std::stoi(*ring.field("gear_platter")) /
+                          std::stoi(*pinion.field("gear_motor"));
   expect_ok("MOVE deg=12.5");
   const avrsim::ReceivedLine done = expect_event("@done", 3.0);
   const long expected = std::lround(per_turn * 12.5 / 360.0);
@@ -78,7 +82,8 @@ TEST_F(Motion, StopDeceleratesInsteadOfHalting) {
   const size_t before_stop = steps.steps().size();
   ASSERT_GT(before_stop, 100u) << "not moving:\n" << transcript();
   const uint64_t cruise = steps.steps().back().cycle - steps.steps()[before_stop - 11].cycle;
-  EXPECT_NEAR(cruise / 10.0, avrsim::kCpuHz / double(kSpeed), avrsim::kCpuHz / double(kSpeed) * 0.05)
+  EXPECT_NEAR(cruise / 10.0, avrsim::kCpuHz / double(kSpeed),
+              avrsim::kCpuHz / double(kSpeed) * 0.05)
       << "cruise interval at max_speed";
   expect_ok("STOP");
   ASSERT_TRUE(run_until_still(0.3, 3.0));
@@ -110,7 +115,8 @@ TEST_F(Motion, SpinRunsAtTheCommandedRpmAndReportsPosition) {
   const uint64_t start = board->cycle();
   board->run_for(avrsim::SimulatedBoard::cycles_of(1.0));
   const auto& s = steps.steps();
-  const double rate = (s.size() - from - 1) * double(avrsim::kCpuHz) / (s.back().cycle - s[from].cycle);
+  const double rate =
+      (s.size() - from - 1) * double(avrsim::kCpuHz) / (s.back().cycle - s[from].cycle);
   EXPECT_NEAR(rate, speed, speed * 0.01) << "step rate on IN1..IN4 while spinning";
   // @pos every 100 ms with the position the coils show (the line left the board ~8 ms earlier).
   int reports = 0;

@@ -29,7 +29,8 @@ TEST_F(Protocol, InfoRepliesOkWithItsSequenceNumber) {
   EXPECT_EQ(reply.field("fw"), boot->field("fw"));
   // A person at a terminal: no sequence number, no checksum, lower case.
   console->send_raw("info\r\n");
-  const auto typed = console->wait_for([](const avrsim::ReceivedLine& l) { return l.is_reply(); }, 0.5);
+  const auto typed =
+      console->wait_for([](const avrsim::ReceivedLine& l) { return l.is_reply(); }, 0.5);
   ASSERT_TRUE(typed) << transcript();
   EXPECT_EQ(typed->word(), "ok");
   EXPECT_FALSE(typed->line.seq);

@@ -21,7 +21,8 @@ namespace {
 // The board and its bridge on their own thread, as turntable-simavr runs them.
 class BoardThread {
  public:
-  BoardThread(const std::string& elf, const std::string& link) : board_(elf), bridge_(board_, link) {
+  BoardThread(const std::string& elf, const std::string& link)
+      : board_(elf), bridge_(board_, link) {
     thread_ = std::thread([this] {
       while (!stop_) {
         bridge_.pump();
