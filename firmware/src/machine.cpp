@@ -242,7 +242,10 @@ proto::Error home(bool has_seq, uint16_t seq) {
 }
 
 proto::Error manual(bool on) {
-  if (!on) return current == State::kManual ? stop() : proto::Error::kNone;
+  if (!on) {
+    const bool held_manual = current == State::kHold && held_from == State::kManual;
+    return current == State::kManual || held_manual ? stop() : proto::Error::kNone;
+  }
   const proto::Error refusal = motion_refusal();
   if (refusal != proto::Error::kNone) return refusal;
   begin(State::kManual, false, 0);

@@ -209,6 +209,22 @@ TEST(Machine, ManualModeFollowsThePotentiometer) {
   EXPECT_EQ(b.status().get("state"), "idle");
 }
 
+TEST(Machine, ManualOffEndsAHeldManualMode) {
+  Board b;
+  fake_hal::set_pot(512);
+  ASSERT_EQ(b.command("MANUAL on").word, "ok");
+  b.run_ms(500);
+  b.bytes("!");
+  b.run_ms(1000);
+  EXPECT_EQ(b.status().get("state"), "hold");
+  ASSERT_EQ(b.command("MANUAL off").word, "ok");
+  b.wait_event("@done");
+  EXPECT_EQ(b.status().get("state"), "idle");
+  b.bytes("~");  // nothing left to resume
+  b.run_ms(200);
+  EXPECT_EQ(b.status().get("state"), "idle");
+}
+
 TEST(Machine, ZeroRedefinesThePosition) {
   Board b;
   ASSERT_EQ(b.command("MOVR steps=42").word, "ok");
