@@ -77,6 +77,22 @@ TEST(DcMotor, WithoutEncoderTheAngleIsEstimatedFromTheIndexWithItsUncertainty) {
   EXPECT_LT(st.num("speed"), 420000);
 }
 
+TEST(DcMotor, HomeOnTheIndexPulseMakesItsEdgeZero) {
+  Board b;
+  dc_with_encoder(b);
+  fake_hal::set_dc_model(true, 2000, 600);  // the index closes once per 600 counts
+  ASSERT_EQ(b.command("SET home_speed=300").word, "ok");
+  fake_hal::set_encoder(100);
+  ASSERT_EQ(b.command("N5 HOME").word, "ok");
+  const Msg done = b.wait_event("@done", 5000);
+  EXPECT_EQ(done.seq, 5);
+  EXPECT_EQ(b.status().num("homed"), 1);
+  // Stopped a little past the edge at 600 counts, which is now 0.
+  EXPECT_GE(done.num("pos"), 0);
+  EXPECT_LT(done.num("pos"), 60);
+  EXPECT_NEAR(fake_hal::dc_speed(), 0, 1);
+}
+
 TEST(DcMotor, ManualModeWithoutEncoderDrivesThePotDuty) {
   Board b;
   fake_hal::set_dc_model(true);
