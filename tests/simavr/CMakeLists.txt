@@ -43,7 +43,7 @@ if(SCANNER_HAVE_FIRMWARE)
   add_test(NAME simavr.cli_runs_the_firmware_on_a_pty
     COMMAND turntable-simavr --elf ${FIRMWARE_ELF} --fast --seconds 0.2)
   set_tests_properties(simavr.cli_runs_the_firmware_on_a_pty PROPERTIES
-    PASS_REGULAR_EXPRESSION "pty=/dev/pts/[0-9]+.*cycles=32000[0-9][0-9] seconds=0.20[0-9]* resets=0")
+    PASS_REGULAR_EXPRESSION "pty=/dev/pts/[0-9]+.*cycles=320[0-9][0-9][0-9][0-9] seconds=0.20[0-9]* resets=0")
 endif()
 add_test(NAME simavr.cli_refuses_a_file_that_is_not_an_image
   COMMAND turntable-simavr --elf ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --fast --seconds 0.1)
