@@ -22,3 +22,31 @@ add_custom_target(bench-sfm
           ${middlebury}/dinoSparseRing/dinoSR_par.txt dinoSparseRing
   DEPENDS bench_sfm USES_TERMINAL
   COMMENT "bench-sfm: scanhost's sparse stage vs plain COLMAP")
+
+# A scan rendered by the simulator's virtual camera; built when that library is in the tree.
+if(TARGET scanhost_sim_camera)
+  add_executable(sfm_sim_tests sim_scan_test.cpp)
+  target_link_libraries(sfm_sim_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
+    GTest::gtest_main)
+  target_compile_definitions(sfm_sim_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+  gtest_discover_tests(sfm_sim_tests PROPERTIES LABELS slow TIMEOUT 300)
+else()
+  add_test(NAME sfm_sim_scan_skipped COMMAND ${CMAKE_COMMAND} -E echo
+    "SKIP: the simulator's renderer (library scanhost_sim_camera) is not in this build")
+  set_tests_properties(sfm_sim_scan_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+endif()
+
+# scanhost as the user meets it: a missing colmap names the package; bad input fails clearly.
+if(EXISTS ${middlebury}/templeSparseRing)
+  add_test(NAME sfm_cli_colmap_missing
+    COMMAND scanhost reconstruct ${middlebury}/templeSparseRing --out
+            ${CMAKE_CURRENT_BINARY_DIR}/cli-colmap-missing --colmap colmap-not-installed)
+  set_tests_properties(sfm_cli_colmap_missing PROPERTIES
+    PASS_REGULAR_EXPRESSION "not found in PATH: install COLMAP 3.8, Debian package colmap")
+endif()
+add_test(NAME sfm_cli_plain_folder_needs_out COMMAND scanhost reconstruct ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(sfm_cli_plain_folder_needs_out PROPERTIES
+  PASS_REGULAR_EXPRESSION "no images|give --out")
+add_test(NAME sfm_cli_calibrate_without_model COMMAND scanhost calibrate ${CMAKE_CURRENT_SOURCE_DIR}
+  --out ${CMAKE_CURRENT_BINARY_DIR}/no-model)
+set_tests_properties(sfm_cli_calibrate_without_model PROPERTIES WILL_FAIL ON)

@@ -190,4 +190,29 @@ TEST(TurntableCalibration, PosesFromAnglesMatchTheRingItWasFittedFrom) {
   EXPECT_THROW(sfm::load_calibration(dir.path() / "bad.json"), std::runtime_error);
 }
 
+TEST(TurntableCalibration, UpsideDownShotsKeepTheirOwnOrientation) {
+  // Middlebury's upper views: the object turned over, seen as a roll of the camera plus a small
+  // tilt that a plain 180° roll would miss.
+  const std::vector<double> angles = {0, 50, 100, 150, 200, 250, 300, 330};
+  std::vector<sfm::Pose> poses = ring_poses(angles, 4.0, 1.0);
+  std::vector<bool> flipped(angles.size(), false);
+  const Eigen::Matrix3d roll_and_tilt =
+      Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitX()) * Eigen::Vector3d(-1, -1, 1).asDiagonal();
+  for (size_t i = 4; i < angles.size(); ++i) {
+    flipped[i] = true;
+    poses[i] = sfm::Pose::from_center(roll_and_tilt * poses[i].rotation, poses[i].center());
+  }
+  scan::CameraIntrinsics camera;
+  camera.width = camera.height = 100;
+  camera.fx = camera.fy = 100;
+  const sfm::TurntableCalibration cal =
+      sfm::calibrate_turntable(poses, angles, flipped, {0.4, -0.2, 1.0}, camera, "synthetic");
+  ASSERT_TRUE(cal.upside_down_at_zero.has_value());
+  std::vector<sfm::Pose> posed;
+  for (size_t i = 0; i < angles.size(); ++i) posed.push_back(cal.pose_at(angles[i], flipped[i]));
+  const sfm::PoseErrors errors = sfm::compare_poses(posed, poses);
+  EXPECT_LT(errors.max_position_error, 1e-9);
+  EXPECT_LT(errors.max_rotation_error_deg, 1e-6);
+}
+
 }  // namespace
