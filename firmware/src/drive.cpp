@@ -6,6 +6,9 @@
 #include "stepper.h"
 
 namespace drive {
+namespace {
+constexpr uint8_t kSegmentsPerPass = 4;  // planner work per main loop pass
+}
 
 bool is_dc() {
   return settings::config.motor == settings::kDc;
@@ -77,7 +80,7 @@ void halt() {
 
 bool poll() {
   if (is_dc()) return dcmotor::poll();
-  planner::fill();
+  planner::fill(kSegmentsPerPass);
   return true;
 }
 

@@ -21,16 +21,21 @@ uint32_t cruise_q8;  // cruise step interval, cycles x 256
 uint32_t left;       // steps still to plan of a move
 float ramp_k;        // cycles x 256 of the first step from rest: sqrt(2 / accel) seconds
 
+// sqrt(i + 1) - sqrt(i) for the first ramp steps, whose one-step segments come fastest: a
+// multiplication instead of two square roots and a division keeps the planner ahead of the ISR.
+const float kFirstSteps[16] PROTO_FLASH_ATTR = {1.00000000f, 0.41421356f, 0.31783725f, 0.26794919f,
+                                                0.23606798f, 0.21342177f, 0.19626157f, 0.18267581f,
+                                                0.17157288f, 0.16227766f, 0.15434713f, 0.14747682f,
+                                                0.14144966f, 0.13610611f, 0.13132596f, 0.12701665f};
+
 // Interval of ramp step i -> i + 1: K * (sqrt(i + 1) - sqrt(i)), without cancellation.
 float ramp_interval(uint32_t i) {
+  if (i < 16) {
+    float unit;
+    proto::flash_read(&unit, &kFirstSteps[i], sizeof unit);
+    return ramp_k * unit;
+  }
   return ramp_k / (sqrtf(static_cast<float>(i + 1)) + sqrtf(static_cast<float>(i)));
-}
-
-// Time of ramp steps a -> b (a < b).
-float ramp_time(uint32_t a, uint32_t b) {
-  const float sa = sqrtf(static_cast<float>(a));
-  const float sb = sqrtf(static_cast<float>(b));
-  return ramp_k * static_cast<float>(b - a) / (sa + sb);
 }
 
 // Longest ramp segment starting at index i: a linear interval is accurate while the count is
@@ -55,18 +60,25 @@ uint32_t q8(float v) {
 // Queues `count` ramp steps from index n upwards (accelerate) or downwards (decelerate).
 void push_ramp(uint32_t count, bool up) {
   const uint32_t a = up ? n : n - count;  // ramp indices covered: a .. a + count
-  const float total = ramp_time(a, a + count);
-  const float first = ramp_interval(up ? a : a + count - 1);
-  const float last = ramp_interval(up ? a + count - 1 : a);
   stepper::Segment s;
   s.count = static_cast<uint16_t>(count);
   s.dir = dir;
   s.ramp = up ? 1 : -1;
   s.ramp_end = up ? n + count : n - count;
   if (count == 1) {
-    s.interval = q8(total);
+    s.interval = q8(ramp_interval(a));
     s.add = 0;
   } else {
+    // Four square roots give the segment's exact total and its end intervals.
+    const float sa = sqrtf(static_cast<float>(a));
+    const float sa1 = sqrtf(static_cast<float>(a + 1));
+    const float sb = sqrtf(static_cast<float>(a + count));
+    const float sb1 = sqrtf(static_cast<float>(a + count - 1));
+    const float total = ramp_k * static_cast<float>(count) / (sa + sb);
+    const float low_end = ramp_k / (sa + sa1);  // step a -> a + 1, the slowest
+    const float high_end = ramp_k / (sb1 + sb);
+    const float first = up ? low_end : high_end;
+    const float last = up ? high_end : low_end;
     const float slope = (last - first) / static_cast<float>(count - 1);
     s.add = static_cast<int32_t>(slope >= 0 ? slope + 0.5f : slope - 0.5f);
     // The first interval absorbs the rounding of `add`, so the segment's total stays exact.
@@ -158,7 +170,7 @@ void move(int32_t steps) {
   dir = steps >= 0 ? 1 : -1;
   left = static_cast<uint32_t>(steps >= 0 ? steps : -steps);
   mode = Mode::kMove;
-  fill();
+  fill(2);  // the first segments at once, the rest from the main loop after the reply
 }
 
 void spin(int32_t speed) {
@@ -167,7 +179,7 @@ void spin(int32_t speed) {
   set_cruise(static_cast<uint32_t>(speed >= 0 ? speed : -speed));
   spin_dir = speed >= 0 ? 1 : -1;
   mode = Mode::kSpin;
-  fill();
+  fill(2);
 }
 
 void stop() {
@@ -175,15 +187,15 @@ void stop() {
   n = stepper::cut(&dir);  // decelerate from the step running now, not from the queue's end
   left = 0;
   mode = Mode::kStop;
-  fill();
+  fill(1);  // the running segment ends within about 2 ms: the deceleration must follow it
 }
 
 bool active() {
   return mode != Mode::kIdle;
 }
 
-void fill() {
-  while (mode != Mode::kIdle && !stepper::queue_full()) {
+void fill(uint8_t max_segments) {
+  for (uint8_t i = 0; i < max_segments && mode != Mode::kIdle && !stepper::queue_full(); ++i) {
     switch (mode) {
       case Mode::kMove:
         plan_move();

@@ -17,8 +17,9 @@ void spin(int32_t speed);
 void stop();
 // True while steps remain to be queued.
 bool active();
-// Queues segments while the stepper has room; call from every main loop pass.
-void fill();
+// Queues up to `max_segments` while the stepper has room; call from every main loop pass (a
+// few per pass keep the loop's other work, such as replies, from waiting on a long ramp).
+void fill(uint8_t max_segments);
 // Signed speed in steps/s planned at the end of the queue.
 int32_t speed();
 // Steps still to be planned of the current move (0 when spinning or idle).

@@ -97,13 +97,21 @@ void abort() {
 }
 
 uint32_t cut(int8_t* direction) {
+  // Steps in 2 ms at the running interval (a racy read is fine for this estimate).
+  const uint32_t iv = interval;
+  uint32_t keep = iv ? 32000UL * 256 / iv + 1 : 1;
+  if (keep > 1000) keep = 1000;
   const uint8_t saved = hal::irq_save();
   uint32_t n = 0;
   if (timer_on) {
     *direction = dir;
     head = tail;
-    n = ramp_end - static_cast<uint32_t>(ramp * static_cast<int32_t>(left - 1));
-    left = 1;
+    if (left > keep) {
+      n = ramp_end - static_cast<uint32_t>(ramp * static_cast<int32_t>(left - keep));
+      left = static_cast<uint16_t>(keep);
+    } else {
+      n = ramp_end;
+    }
   }
   hal::irq_restore(saved);
   return n;

@@ -31,9 +31,9 @@ void push(const Segment& s);
 bool running();
 // Stops at once and drops the queue (e-stop, alarms): steps are not lost from position().
 void abort();
-// Drops the queued segments and ends the running one after its next step, so that a stop
-// starts decelerating at once; returns the ramp index after that step (0 when stopped) and
-// sets *direction to the running segment's.
+// Drops the queued segments and shortens the running one to about 2 ms of steps (time to plan
+// the deceleration that follows), so that a stop starts decelerating at once; returns the ramp
+// index where the running segment now ends (0 when stopped) and its direction.
 uint32_t cut(int8_t* direction);
 
 // Position in steps (safe to call from the main loop).
