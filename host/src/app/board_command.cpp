@@ -59,7 +59,13 @@ int run_board(const BoardRequest& request, std::unique_ptr<capture::Link> link, 
     if (verb == "stop") turntable.command("STOP");
     if (verb == "move") out << "deg=" << milli(turntable.move_to(number)) << "\n";
     if (verb == "spin") turntable.spin(number);
-    if (get) print_fields(turntable.command(a.size() == 3 ? "GET " + a[2] : "GET"), out);
+    if (get && a.size() == 3) print_fields(turntable.command("GET " + a[2]), out);
+    if (get && a.size() == 2) {  // every key, in `@cfg` events before the reply
+      turntable.command("GET");
+      while (std::optional<board::BoardLine> event = turntable.next_event(200)) {
+        if (event->word == "@cfg") print_fields(*event, out);
+      }
+    }
     if (set) print_fields(turntable.command("SET " + a[2] + "=" + a[3]), out);
   } catch (const std::exception& e) {
     err << "scanhost board: " << e.what() << "\n";

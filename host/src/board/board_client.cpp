@@ -43,6 +43,11 @@ std::optional<BoardLine> BoardClient::read_line(Clock::time_point deadline) {
       const bool line_end = c == '\n' || c == '\r';
       if (!line_end && current_raw_.size() < kMaxRawLine) current_raw_ += c;
       const proto::FeedResult result = reader_.feed(c);
+      if (result == proto::FeedResult::kLine && options_.require_checksum && !reader_.line().has_checksum) {
+        if (on_damaged_) on_damaged_(current_raw_);  // its '*' was lost: nothing vouches for the rest
+        current_raw_.clear();
+        continue;
+      }
       if (result == proto::FeedResult::kLine) {
         BoardLine line = decode(reader_.line(), current_raw_);
         current_raw_.clear();

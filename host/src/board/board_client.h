@@ -35,6 +35,7 @@ class ProtocolError : public std::runtime_error {
 struct ClientOptions {
   int reply_timeout_ms = 500;  // per try; PROTOCOL.md gives the board's worst-case latency
   int retries = 4;             // retransmissions after the first try
+  bool require_checksum = true;  // the firmware checksums every line: one without is damaged
   std::optional<uint16_t> first_seq;  // default: random, so a restarted host never repeats the
                                       // board's last sequence number by chance of a fixed start
 };

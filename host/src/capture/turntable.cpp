@@ -76,7 +76,7 @@ bool Turntable::open_client() {
   } catch (const board::ProtocolError&) {
     spdlog::debug("no @boot banner from {}: the board was already running", link_->describe());
   }
-  const board::BoardLine info = client_->command("INFO");
+  const board::BoardLine info = send("INFO");
   if (info.get_int("proto") != proto::kProtocolVersion) {
     throw board::ProtocolError(
         "the board on " + link_->describe() + " speaks protocol v" + info.get("proto") +
@@ -105,7 +105,7 @@ void Turntable::reconnect() {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }
-  const board::BoardLine status = client_->command("STATUS");
+  const board::BoardLine status = send("STATUS");
   spdlog::info("reconnected to {} ({}): {}", link_->describe(), identity_, status.raw);
 }
 
@@ -114,6 +114,8 @@ void Turntable::after_reset() {
   ++resets_;
   spdlog::warn("the board restarted (firmware reset): homing again");
   try {
+    send("STOP");  // a retransmitted MOVE may have started on the fresh board: HOME is refused then
+    wait_idle();
     home();
   } catch (const board::BoardError& e) {
     throw board::ProtocolError(std::string("the board restarted and lost its position, and homing "
@@ -121,10 +123,26 @@ void Turntable::after_reset() {
   }
 }
 
-board::BoardLine Turntable::command(const std::string& text) {
+// A line damaged where its checksum marker was arrives unchecked (the checksum is optional) and
+// is refused as malformed: the host's own commands are well formed, so such a refusal is retried
+// with a new sequence number.
+board::BoardLine Turntable::send(const std::string& text) {
   for (int attempt = 0;; ++attempt) {
     try {
       return client_->command(text);
+    } catch (const board::BoardError& e) {
+      const int c = e.code();
+      const bool damage_like = c == 3 || c == 4 || c == 5 || c == 7 || c == 8;
+      if (!damage_like || attempt >= 2) throw;
+      spdlog::warn("{}: sending it again", e.what());
+    }
+  }
+}
+
+board::BoardLine Turntable::command(const std::string& text) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return send(text);
     } catch (const serial::PortVanished&) {
       if (attempt >= 2) throw;
       reconnect();
@@ -134,7 +152,7 @@ board::BoardLine Turntable::command(const std::string& text) {
 
 // A `@done` can be lost on a noisy line: after status_poll_ms of silence STATUS is asked, and an
 // idle board at the end of the move counts as done.
-board::BoardLine Turntable::wait_done(uint16_t seq) {
+board::BoardLine Turntable::wait_done(uint16_t seq, std::optional<double> target) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(options_.move_timeout_ms);
   const auto poll_every = std::chrono::milliseconds(options_.status_poll_ms);
   auto next_poll = Clock::now() + poll_every;
@@ -142,7 +160,14 @@ board::BoardLine Turntable::wait_done(uint16_t seq) {
   while (Clock::now() < deadline) {
     if (options_.stop_requested()) throw Interrupted();
     std::optional<board::BoardLine> event = client_->next_event(idle ? 0 : 50);
-    if (event && event->word == "@done" && event->seq == seq) return *event;
+    if (event && event->word == "@done" && event->seq == seq) {
+      // A `@done` sent just before a reset can arrive ahead of the banner: anything already
+      // queued behind it is looked at before the move counts as done.
+      while (std::optional<board::BoardLine> later = client_->next_event(0)) {
+        if (later->word == "@boot") throw FirmwareReset{};
+      }
+      return *event;
+    }
     if (event && event->word == "@boot") throw FirmwareReset{};
     if (event && event->word == "@alarm") {
       throw board::BoardError(event->has("code") ? static_cast<int>(event->get_int("code")) : -1,
@@ -155,8 +180,11 @@ board::BoardLine Turntable::wait_done(uint16_t seq) {
     }
     if (Clock::now() < next_poll) continue;
     next_poll = Clock::now() + poll_every;
-    board::BoardLine status = client_->command("STATUS");
-    if (status.has("state") && status.get("state") == "idle" && status.has("deg")) idle = status;
+    board::BoardLine status = send("STATUS");
+    if (status.has("state") && status.get("state") == "idle" && status.has("deg") &&
+        (!target || std::fabs(status.get_milli("deg") - *target) <= options_.tolerance_deg)) {
+      idle = status;
+    }
   }
   throw board::ProtocolError("no @done N" + std::to_string(seq) + " from the board within " +
                              std::to_string(options_.move_timeout_ms) + " ms");
@@ -167,7 +195,7 @@ double Turntable::move_to(double deg) {
   for (int attempt = 0; attempt < 4; ++attempt) {
     try {
       command("MOVE deg=" + milli(deg));
-      const board::BoardLine done = wait_done(client_->last_seq());
+      const board::BoardLine done = wait_done(client_->last_seq(), deg);
       const double reported = done.get_milli("deg");
       if (std::fabs(reported - deg) <= options_.tolerance_deg) return reported;
       last_problem = "it reported " + milli(reported) + "°";
@@ -186,9 +214,18 @@ double Turntable::move_to(double deg) {
 void Turntable::home() {
   command("HOME");
   try {
-    wait_done(client_->last_seq());
+    wait_done(client_->last_seq(), std::nullopt);
   } catch (const FirmwareReset&) {
     throw board::ProtocolError("the board restarted while homing");
+  }
+}
+
+void Turntable::wait_idle() {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(options_.move_timeout_ms);
+  while (Clock::now() < deadline) {
+    const board::BoardLine status = send("STATUS");
+    if (!status.has("state") || status.get("state") == "idle" || status.get("state") == "alarm") return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }
 
@@ -212,8 +249,9 @@ std::optional<double> Turntable::next_position(int timeout_ms) {
 void Turntable::stop() noexcept {
   if (!client_) return;
   try {
-    client_->command("STOP");
-    client_->command("OUT off");
+    send("STOP");
+    wait_idle();  // the firmware refuses OUT while it decelerates
+    send("OUT off");
   } catch (const std::exception& e) {
     spdlog::warn("stopping the turntable: {}", e.what());
   }

@@ -57,6 +57,8 @@ class Turntable {
   void spin(double rpm);
   // The angle of the next `@pos` event within timeout_ms, or nullopt.
   std::optional<double> next_position(int timeout_ms);
+  // The next event of any kind within timeout_ms (e.g. GET's `@cfg` lines), or nullopt.
+  std::optional<board::BoardLine> next_event(int timeout_ms) { return client_->next_event(timeout_ms); }
   // Decelerates to a stop and switches the outputs off. Never throws (it runs while unwinding).
   void stop() noexcept;
   // One command with the reconnect policy; returns the `ok` reply.
@@ -74,8 +76,13 @@ class Turntable {
   bool open_client();
   void reconnect();
   void after_reset();
-  // Waits for `@done` with `seq`; throws FirmwareReset when `@boot` arrives first.
-  board::BoardLine wait_done(uint16_t seq);
+  // Asks STATUS until the board is idle (or alarmed), at most move_timeout_ms.
+  void wait_idle();
+  // One command, a malformed-line refusal retried; no reconnect.
+  board::BoardLine send(const std::string& text);
+  // Waits for `@done` with `seq` (or, when it was lost, an idle STATUS at `target`); throws
+  // FirmwareReset when `@boot` arrives first.
+  board::BoardLine wait_done(uint16_t seq, std::optional<double> target);
 
   std::unique_ptr<Link> link_;
   TurntableOptions options_;

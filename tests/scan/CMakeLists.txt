@@ -1,0 +1,56 @@
+# `scanhost scan` and `scanhost board`: config, shot checks, scan folder writer, turntable
+# recovery and the scan loop against in-process fakes; command-line errors of the real binary.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_library(scan_fakes STATIC fake_turntable.cpp)
+target_link_libraries(scan_fakes PUBLIC scanhost_capture PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+
+add_executable(scan_tests
+  config_test.cpp shot_check_test.cpp scan_writer_test.cpp turntable_test.cpp scan_loop_test.cpp
+  scan_command_test.cpp)
+target_link_libraries(scan_tests PRIVATE scan_fakes scanhost_scan_commands scanhost_scan
+  opencv_core opencv_imgcodecs GTest::gtest_main)
+gtest_discover_tests(scan_tests PROPERTIES TIMEOUT 120)
+
+# The binary: bad flags, a bad config, an absent port, a camera that cannot open. Each must exit
+# non-zero with a message naming what is wrong.
+set(scan_tmp ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${scan_tmp})
+file(WRITE ${scan_tmp}/bad.toml "images = 80\n[shots]\nreshoot = 2\n")
+file(WRITE ${scan_tmp}/pickup/0000.jpg "a folder camera opens on this (the port fails first)")
+function(scan_cli_test name expect)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:scanhost> ${ARGN}"
+    "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+endfunction()
+scan_cli_test(scan_cli_bad_flag "images: Value many could not be converted|could not be converted" scan --images many)
+scan_cli_test(scan_cli_bad_config "shots.reshoot is not a known key" scan --config ${scan_tmp}/bad.toml)
+scan_cli_test(scan_cli_bad_value "images must be in 1..3600" scan --images 0 --no-reconstruct)
+scan_cli_test(scan_cli_bad_direction "--direction must be .ccw. or .cw." scan --direction up)
+scan_cli_test(scan_cli_absent_port "scanhost-no-such-port" scan --port /dev/scanhost-no-such-port
+  --camera folder --camera-folder ${scan_tmp}/pickup --no-reconstruct)
+scan_cli_test(scan_cli_camera_cannot_open "no-such-video" scan --camera opencv
+  --camera-source ${scan_tmp}/no-such-video.mp4 --no-reconstruct)
+scan_cli_test(scan_cli_resume_not_a_scan "not a scan folder" scan --resume ${scan_tmp})
+scan_cli_test(board_cli_bad_action "usage: scanhost board" board fly)
+scan_cli_test(board_cli_absent_port "scanhost-no-such-port" board --port /dev/scanhost-no-such-port info)
+
+# bench-capture: a full scan's timing against the sum of its parts (see bench_capture.cpp).
+add_executable(bench_capture bench_capture.cpp)
+target_link_libraries(bench_capture PRIVATE scan_fakes scanhost_profile opencv_core opencv_imgproc
+  opencv_imgcodecs)
+target_compile_definitions(bench_capture PRIVATE MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
+add_custom_target(bench-capture COMMAND bench_capture ${MACHINE_PROFILE} 80 DEPENDS bench_capture
+  USES_TERMINAL COMMENT "80-image capture against the fakes at the default machine profile")
+
+# The same scan against the real turntable.elf in simavr (needs the harness and the cross build).
+if(SCANNER_HAVE_SIMAVR AND SCANNER_HAVE_FIRMWARE)
+  add_executable(scan_simavr_tests simavr_scan_test.cpp)
+  target_link_libraries(scan_simavr_tests PRIVATE scan_fakes turntable_simavr GTest::gtest_main)
+  target_compile_definitions(scan_simavr_tests PRIVATE SCANNER_FIRMWARE_ELF="${FIRMWARE_ELF}")
+  add_dependencies(scan_simavr_tests firmware-avr)
+  gtest_discover_tests(scan_simavr_tests PROPERTIES TIMEOUT 180 LABELS slow)
+else()
+  add_test(NAME scan_simavr_skipped COMMAND ${CMAKE_COMMAND} -E echo
+    "SKIP: the simavr scan needs libsimavr and the AVR cross build (turntable.elf)")
+  set_tests_properties(scan_simavr_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+endif()

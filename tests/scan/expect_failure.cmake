@@ -1,0 +1,10 @@
+# Runs COMMAND (a ;-list) and passes when it exits non-zero and its output matches EXPECT.
+separate_arguments(args UNIX_COMMAND "${COMMAND}")
+execute_process(COMMAND ${args} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("exit status ${status}\n${out}${err}")
+if(status EQUAL 0)
+  message(FATAL_ERROR "expected a non-zero exit status")
+endif()
+if(NOT "${out}${err}" MATCHES "${EXPECT}")
+  message(FATAL_ERROR "output does not match: ${EXPECT}")
+endif()

@@ -1,0 +1,146 @@
+#include "app/scan_command.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "app/board_command.h"
+#include "fake_turntable.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("scan_command_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+
+Outcome scan(const app::ScanRequest& request, fakes::FakeTurntable& board, fakes::CameraFaults faults = {},
+         std::function<bool()> stop = nullptr) {
+  app::ScanParts parts;
+  parts.link = fakes::fake_link(board);
+  parts.camera = std::make_unique<fakes::FakeCamera>(board, faults);
+  parts.boot_timeout_ms = 50;
+  parts.stop_requested = std::move(stop);
+  std::ostringstream out, err;
+  const int status = app::run_scan(request, std::move(parts), out, err);
+  return {status, out.str(), err.str()};
+}
+
+app::ScanRequest request(const fs::path& out, int images) {
+  app::ScanRequest r;
+  r.out = out.string();
+  r.images = images;
+  r.no_reconstruct = true;
+  return r;
+}
+
+TEST(ScanCommand, ScansIntoTheFolderWithALogAndASummary) {
+  const fs::path dir = fresh_dir("plain");
+  fakes::FakeTurntable board;
+  const Outcome run = scan(request(dir, 8), board);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("scan complete: 8/8 shots"), std::string::npos) << run.out;
+  EXPECT_NE(read_text(dir / "scan.log").find("shot 7 at 315.000°"), std::string::npos);
+  EXPECT_NE(read_text(dir / "scan.json").find("\"board\": \"fw=fake-1.0 proto=1\""), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(dir / "images/0007.jpg"));
+}
+
+TEST(ScanCommand, InterruptedScanSaysHowToResumeAndResumeFinishesIt) {
+  const fs::path dir = fresh_dir("resume");
+  fakes::FakeTurntable board;
+  const Outcome first = scan(request(dir, 8), board, {}, [&] { return fs::exists(dir / "images/0003.jpg"); });
+  ASSERT_EQ(first.status, 130) << first.err;
+  EXPECT_NE(first.out.find("scan interrupted: 4/8"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("scanhost scan --resume " + dir.string()), std::string::npos) << first.out;
+
+  app::ScanRequest resume;
+  resume.resume = dir.string();
+  resume.no_reconstruct = true;
+  fakes::FakeTurntable board2;
+  const Outcome second = scan(resume, board2);
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_NE(second.out.find("scan complete: 8/8"), std::string::npos) << second.out;
+
+  const std::string journal = read_text(dir / "journal.jsonl");
+  fakes::FakeTurntable board3;
+  const Outcome third = scan(resume, board3);
+  EXPECT_EQ(third.status, 0);
+  EXPECT_NE(third.out.find("nothing to do"), std::string::npos);
+  EXPECT_EQ(read_text(dir / "journal.jsonl"), journal);
+  EXPECT_EQ(board3.commands_seen(), 0) << "a complete folder is not even connected to";
+}
+
+TEST(ScanCommand, CameraThatNeverAnswersExitsNonZeroKeepingTheFolder) {
+  const fs::path dir = fresh_dir("silent");
+  fakes::FakeTurntable board;
+  fakes::CameraFaults faults;
+  faults.never_answers = true;
+  const Outcome run = scan(request(dir, 4), board, faults);
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("no usable image"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("--resume"), std::string::npos) << run.err;
+}
+
+TEST(ScanCommand, BadConfigurationExitsTwoBeforeTouchingTheBoard) {
+  fakes::FakeTurntable board;
+  app::ScanRequest r = request(fresh_dir("bad"), 0);
+  const Outcome run = scan(r, board);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("images must be in 1..3600"), std::string::npos) << run.err;
+  EXPECT_EQ(board.commands_seen(), 0);
+}
+
+TEST(ScanCommand, ExistingOutputFolderIsNeverOverwritten) {
+  const fs::path dir = fresh_dir("twice");
+  fakes::FakeTurntable board;
+  ASSERT_EQ(scan(request(dir, 2), board).status, 0);
+  fakes::FakeTurntable board2;
+  const Outcome again = scan(request(dir, 2), board2);
+  EXPECT_EQ(again.status, 1);
+  EXPECT_NE(again.err.find("already exists"), std::string::npos) << again.err;
+}
+
+TEST(BoardCommand, MovesAndReportsTheAngle) {
+  fakes::FakeTurntable board;
+  app::BoardRequest r;
+  r.boot_timeout_ms = 50;
+  r.action = {"move", "90"};
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_board(r, fakes::fake_link(board), out, err), 0) << err.str();
+  EXPECT_EQ(out.str(), "deg=90.000\n");
+  EXPECT_NEAR(board.true_angle(), 90, 1e-9);
+}
+
+TEST(BoardCommand, ConfigGetAndSetAndBadActions) {
+  fakes::FakeTurntable board;
+  app::BoardRequest r;
+  r.boot_timeout_ms = 50;
+  r.action = {"config", "set", "settle_ms", "2"};
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_board(r, fakes::fake_link(board), out, err), 0) << err.str();
+  EXPECT_EQ(out.str(), "settle_ms=2\n");
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{}, {"move"}, {"move", "north"}, {"config", "set", "x"}, {"fly"}}) {
+    r.action = bad;
+    std::ostringstream o, e;
+    EXPECT_EQ(app::run_board(r, fakes::fake_link(board), o, e), 2);
+    EXPECT_NE(e.str().find("usage: scanhost board"), std::string::npos);
+  }
+}
+
+}  // namespace

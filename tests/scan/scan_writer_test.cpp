@@ -1,0 +1,136 @@
+#include "capture/scan_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "fake_turntable.h"
+#include "scan/scan_folder.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("scan_writer_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+capture::ScanManifest manifest(int images) {
+  capture::ScanManifest m;
+  m.images = images;
+  m.start_deg = 10;
+  m.camera = "fake camera";
+  return m;
+}
+
+void commit_shot(capture::ScanFolder& folder, double sharpness = 100) {
+  capture::ShotRecord r;
+  r.index = folder.next_index();
+  r.commanded_deg = folder.manifest().commanded_deg(r.index);
+  r.reported_deg = r.commanded_deg;
+  r.sharpness = sharpness;
+  folder.commit(r, fakes::platter_image(r.commanded_deg), ".jpg");
+}
+
+TEST(ScanWriter, WritesAFolderTheReconstructionReads) {
+  const fs::path dir = fresh_dir("complete");
+  capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(4));
+  for (int i = 0; i < 4; ++i) commit_shot(folder);
+  EXPECT_TRUE(folder.complete());
+  const scan::ScanInput input = scan::read_scan_folder(dir);
+  ASSERT_EQ(input.shots.size(), 4u);
+  EXPECT_EQ(input.shots[2].name, "images/0002.jpg");
+  EXPECT_DOUBLE_EQ(*input.shots[2].commanded_deg, 10 + 180);
+  EXPECT_DOUBLE_EQ(*input.shots[3].reported_deg, 10 + 270);
+  EXPECT_FALSE(input.camera) << "intrinsics unknown: null";
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "images")) {
+    EXPECT_NE(e.path().extension(), ".tmp") << "no temporary file may stay behind";
+  }
+  const std::string image = read_text(dir / "images/0001.jpg");
+  EXPECT_EQ(folder.shots()[1].sha256, capture::sha256_hex(image.data(), image.size()));
+}
+
+TEST(ScanWriter, Sha256MatchesTheStandardVector) {
+  EXPECT_EQ(capture::sha256_hex("abc", 3), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+TEST(ScanWriter, RefusesToOverwriteAFolder) {
+  const fs::path dir = fresh_dir("exists");
+  capture::ScanFolder::create(dir, manifest(2));
+  try {
+    capture::ScanFolder::create(dir, manifest(2));
+    FAIL() << "an existing scan must never be overwritten";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos);
+  }
+}
+
+TEST(ScanWriter, ResumeContinuesAtTheFirstMissingShot) {
+  const fs::path dir = fresh_dir("resume");
+  {
+    capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(5));
+    commit_shot(folder);
+    commit_shot(folder);
+  }
+  // A crash: a half-written temporary image, an image renamed without its record, a torn line.
+  std::ofstream(dir / "images/0002.jpg.tmp") << "half";
+  std::ofstream(dir / "images/0002.jpg") << "renamed, never journalled";
+  std::ofstream(dir / "journal.jsonl", std::ios::app) << "{\"index\": 2, \"fi";
+  capture::ScanFolder folder = capture::ScanFolder::open_for_resume(dir);
+  EXPECT_EQ(folder.next_index(), 2);
+  EXPECT_FALSE(fs::exists(dir / "images/0002.jpg.tmp"));
+  EXPECT_EQ(folder.manifest().images, 5);
+  EXPECT_DOUBLE_EQ(folder.manifest().start_deg, 10);
+  while (!folder.complete()) commit_shot(folder);
+  const scan::ScanInput input = scan::read_scan_folder(dir);
+  ASSERT_EQ(input.shots.size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(input.shots[static_cast<size_t>(i)].index, i);
+  EXPECT_EQ(capture::ScanFolder::open_for_resume(dir).next_index(), 5);
+}
+
+TEST(ScanWriter, ResumeRefusesAChangedImage) {
+  const fs::path dir = fresh_dir("tampered");
+  {
+    capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(3));
+    commit_shot(folder);
+  }
+  std::ofstream(dir / "images/0000.jpg") << "edited";
+  EXPECT_THROW(capture::ScanFolder::open_for_resume(dir), std::runtime_error);
+}
+
+TEST(ScanWriter, ResumeRefusesABrokenJournalLineInTheMiddle) {
+  const fs::path dir = fresh_dir("broken");
+  {
+    capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(3));
+    commit_shot(folder);
+  }
+  const std::string journal = read_text(dir / "journal.jsonl");
+  std::ofstream(dir / "journal.jsonl") << "garbage\n" << journal;
+  try {
+    capture::ScanFolder::open_for_resume(dir);
+    FAIL() << "a damaged record that is not the last must be reported";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("journal.jsonl line 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScanWriter, AtomicWriteReplacesWholeFiles) {
+  const fs::path dir = fresh_dir("atomic");
+  fs::create_directories(dir);
+  capture::write_file_atomically(dir / "a.txt", "first");
+  capture::write_file_atomically(dir / "a.txt", "second");
+  EXPECT_EQ(read_text(dir / "a.txt"), "second");
+  EXPECT_FALSE(fs::exists(dir / "a.txt.tmp"));
+  EXPECT_THROW(capture::write_file_atomically(dir / "missing/a.txt", "x"), std::runtime_error);
+}
+
+}  // namespace

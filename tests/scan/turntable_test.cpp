@@ -1,0 +1,113 @@
+#include "capture/turntable.h"
+
+#include <gtest/gtest.h>
+
+#include "fake_turntable.h"
+
+namespace {
+
+capture::TurntableOptions fast() {
+  capture::TurntableOptions options;
+  options.boot_timeout_ms = 50;
+  options.move_timeout_ms = 3000;
+  options.status_poll_ms = 100;
+  options.reconnect_timeout_ms = 2000;
+  options.client.reply_timeout_ms = 30;
+  options.client.retries = 6;
+  return options;
+}
+
+TEST(Turntable, MovesToAbsoluteAnglesAndReportsThem) {
+  fakes::FakeTurntable board;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  EXPECT_EQ(turntable.connect(), "fw=fake-1.0 proto=1");
+  EXPECT_NEAR(turntable.move_to(90), 90, 1e-9);
+  EXPECT_NEAR(board.true_angle(), 90, 1e-9) << "the move is over when @done arrives";
+  EXPECT_NEAR(turntable.move_to(-45.5), -45.5, 1e-9);
+  EXPECT_EQ(turntable.reconnects(), 0);
+}
+
+TEST(Turntable, FirmwareResetIsNoticedAndTheTableReHomed) {
+  fakes::FakeTurntable board;
+  board.reset_at_command = 3;  // INFO, MOVE, MOVE, then this MOVE resets the board
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  turntable.move_to(10);
+  turntable.move_to(20);
+  EXPECT_NEAR(turntable.move_to(30), 30, 1e-9);
+  EXPECT_NEAR(board.true_angle(), 30, 1e-9) << "after a reset the angle must come from a new home";
+  EXPECT_EQ(turntable.firmware_resets(), 1);
+}
+
+TEST(Turntable, VanishedPortIsReopenedAndTheMoveRepeated) {
+  fakes::FakeTurntable board;
+  board.vanish_at_command = 2;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  turntable.move_to(10);
+  EXPECT_NEAR(turntable.move_to(20), 20, 1e-9);
+  EXPECT_NEAR(board.true_angle(), 20, 1e-9);
+  EXPECT_EQ(turntable.reconnects(), 1);
+  EXPECT_EQ(turntable.firmware_resets(), 1) << "reopening a UNO's port resets it: home again";
+}
+
+TEST(Turntable, PortThatNeverComesBackIsAClearError) {
+  fakes::FakeTurntable board;
+  board.vanish_at_command = 1;
+  board.vanished_opens = 1000000;
+  capture::TurntableOptions options = fast();
+  options.reconnect_timeout_ms = 200;
+  capture::Turntable turntable(fakes::fake_link(board), options);
+  turntable.connect();
+  try {
+    turntable.move_to(10);
+    FAIL() << "a port that stays away must fail the move";
+  } catch (const serial::SerialError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not come back"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Turntable, NoisyLineStillReachesEveryAngle) {
+  fakes::FakeTurntable board;
+  board.byte_fault_rate = 0.01;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  for (int i = 1; i <= 40; ++i) {
+    const double target = i * 9.0;
+    EXPECT_NEAR(turntable.move_to(target), target, 1e-9);
+    EXPECT_NEAR(board.true_angle(), target, 1e-9);
+  }
+  EXPECT_GT(turntable.retransmissions(), 0) << "1% damaged bytes must have cost some retries";
+}
+
+TEST(Turntable, ResetWithoutAHomeSwitchStopsWithAClearError) {
+  fakes::FakeTurntable board;
+  board.has_home_switch = false;
+  board.reset_at_command = 2;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  turntable.move_to(10);
+  try {
+    turntable.move_to(20);
+    FAIL() << "a lost position that cannot be found again must stop the scan";
+  } catch (const board::ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("homing failed"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Turntable, StopRequestInterruptsAWait) {
+  fakes::FakeTurntable board;
+  board.speed_deg_s = 10;  // a long move
+  capture::TurntableOptions options = fast();
+  int polls = 0;
+  options.stop_requested = [&] { return ++polls > 5; };
+  capture::Turntable turntable(fakes::fake_link(board), options);
+  turntable.connect();
+  EXPECT_THROW(turntable.move_to(90), capture::Interrupted);
+  turntable.stop();
+  const double stopped = board.true_angle();
+  EXPECT_LT(stopped, 90);
+  EXPECT_NEAR(board.true_angle(), stopped, 1e-9) << "STOP halts the platter";
+}
+
+}  // namespace
