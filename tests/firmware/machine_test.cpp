@@ -172,7 +172,7 @@ TEST(Machine, HomeFindsTheSwitchEdgeAndMakesItZero) {
   EXPECT_EQ(st.num("homed"), 1);
   EXPECT_EQ(st.num("pos"), done.num("pos"));
   EXPECT_GT(st.num("pos"), 0);  // it stopped with deceleration after the edge
-  // 200 steps/s at 1600 steps/s^2 stops in 12.5 steps, starting with the step running now
+  // 200 steps/s at 1600 steps/s^2 stops in 12.5 steps, starting within 2 ms of steps
   // (plus the main loop's reaction time to the edge).
   EXPECT_LE(st.num("pos"), 15);
 }

@@ -130,7 +130,7 @@ TEST_F(Planner, SpinReachesItsSpeedReversesThroughRestAndStops) {
   EXPECT_FALSE(planner::active());
   EXPECT_FALSE(stepper::running());
   // Stopping from 400 steps/s at 1600 steps/s^2 takes v^2 / 2a = 50 steps; the queued
-  // segments are dropped, so it starts after the step running now.
+  // segments are dropped and the running one keeps at most 2 ms of steps (here one).
   EXPECT_LE(at_stop - stepper::position(), 50 + 1);
   EXPECT_GE(at_stop - stepper::position(), 50);
   (void)t0;
