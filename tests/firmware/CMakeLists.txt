@@ -23,7 +23,7 @@ if(SCANNER_HAVE_FIRMWARE AND AVR_OBJDUMP)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/isr_no_division.cmake)
   add_test(NAME firmware_isr_division_check_sees_the_planner
     COMMAND ${CMAKE_COMMAND} -DAVR_OBJDUMP=${AVR_OBJDUMP} -DELF=${FIRMWARE_ELF}
-            -DENTRY=_ZN7planner4fillEv -P ${CMAKE_CURRENT_SOURCE_DIR}/isr_no_division.cmake)
+            -DENTRY=^_ZN7planner4fill -P ${CMAKE_CURRENT_SOURCE_DIR}/isr_no_division.cmake)
   set_tests_properties(firmware_isr_division_check_sees_the_planner PROPERTIES
-    PASS_REGULAR_EXPRESSION "_ZN7planner4fillEv reaches __[a-z]*div")
+    PASS_REGULAR_EXPRESSION "_ZN7planner4fill[A-Za-z0-9_]* reaches __[a-z]*div")
 endif()

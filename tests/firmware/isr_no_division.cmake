@@ -1,6 +1,6 @@
 # Checks the real image: nothing the step timer ISR (TIMER1_COMPA, __vector_11) can call, directly
 # or through other functions, is a division, floating-point or square-root routine of libgcc or
-# avr-libc. Run as: cmake -DAVR_OBJDUMP=... -DELF=... [-DENTRY=<symbol>] -P isr_no_division.cmake
+# avr-libc. Run as: cmake -DAVR_OBJDUMP=... -DELF=... [-DENTRY=<symbol or regex>] -P isr_no_division.cmake
 cmake_minimum_required(VERSION 3.25)
 if(NOT ENTRY)
   set(ENTRY __vector_11)
@@ -9,7 +9,11 @@ execute_process(COMMAND ${AVR_OBJDUMP} -d ${ELF} OUTPUT_VARIABLE dis RESULT_VARI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "avr-objdump failed on ${ELF}")
 endif()
+# ';' and unbalanced brackets would break CMake's list splitting.
 string(REPLACE ";" "," dis "${dis}")
+string(REPLACE "[" "(" dis "${dis}")
+string(REPLACE "]" ")" dis "${dis}")
+string(REPLACE "\\" "/" dis "${dis}")
 string(REPLACE "\n" ";" lines "${dis}")
 
 # Each function's callees (call, rcall, jmp, rjmp to another symbol).
@@ -26,8 +30,18 @@ foreach(line IN LISTS lines)
     endif()
   endif()
 endforeach()
+# ENTRY is a symbol, or a regular expression for the first symbol it matches.
 if(NOT ENTRY IN_LIST functions)
-  message(FATAL_ERROR "no ${ENTRY} in ${ELF}")
+  set(found "")
+  foreach(f IN LISTS functions)
+    if(NOT found AND f MATCHES "${ENTRY}")
+      set(found "${f}")
+    endif()
+  endforeach()
+  if(NOT found)
+    message(FATAL_ERROR "no ${ENTRY} in ${ELF}")
+  endif()
+  set(ENTRY "${found}")
 endif()
 
 set(seen "")
