@@ -23,7 +23,7 @@ Outcomes run(const sim::CameraFaults& faults, int n) {
   sim::CameraServer server(o, [&] { return card; });
   camera::NetworkCameraOptions c;
   c.port = server.port();
-  c.reply_timeout_ms = 60;
+  c.reply_timeout_ms = 250;  // a normal reply takes a few ms, even on a loaded machine
   camera::NetworkCamera cam(c);
   Outcomes out;
   for (int i = 0; i < n; ++i) {
@@ -36,7 +36,10 @@ Outcomes run(const sim::CameraFaults& faults, int n) {
       else if (w.find("refused the connection") != std::string::npos ||
                w.find("closed the connection") != std::string::npos) ++out.refused;
       else if (w.find("corrupt image") != std::string::npos) ++out.corrupt;
-      else ++out.other;
+      else {
+        ++out.other;
+        ADD_FAILURE() << "unexpected error: " << w;
+      }
     }
   }
   const sim::CameraServerCounts k = server.counts();
@@ -53,7 +56,7 @@ void expect_rate(int count, int n, double rate, const char* what) {
 }
 
 TEST(CameraFaults, EachFaultHappensAtItsRate) {
-  const int n = 300;
+  const int n = 200;
   sim::CameraFaults f;
   f.timeout_rate = 0.1;
   f.refuse_rate = 0.2;

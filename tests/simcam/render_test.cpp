@@ -24,41 +24,46 @@ sim::Mesh marker(const sim::PinholeCamera& cam, double angle_deg, const Eigen::V
   return m;
 }
 
-// Centroid of the pixels where two renders differ, or (-1, -1) when they do not.
-cv::Point2d changed_centroid(const cv::Mat& a, const cv::Mat& b) {
+// Centroid of the pixels near `around` where two renders differ, or (-1, -1) when none do.
+cv::Point2d changed_centroid(const cv::Mat& a, const cv::Mat& b, const Eigen::Vector2d& around) {
+  const cv::Rect window = cv::Rect(int(around.x()) - 10, int(around.y()) - 10, 21, 21) &
+                          cv::Rect(0, 0, a.cols, a.rows);
   cv::Mat diff;
-  cv::absdiff(a, b, diff);
+  cv::absdiff(a(window), b(window), diff);
   cv::Mat grey;
   cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
   const cv::Mat changed = grey > 1;
   const cv::Moments m = cv::moments(changed, true);
   if (m.m00 < 1) return {-1, -1};
-  return {m.m10 / m.m00, m.m01 / m.m00};
+  return {window.x + m.m10 / m.m00, window.y + m.m01 / m.m00};
 }
 
 TEST(RenderGeometry, MarkersAppearWhereTheGroundTruthCameraProjectsThem) {
+  // One render with markers and one without, per angle; each marker is found where it changed
+  // the picture.
   const sim::PinholeCamera cam = simcam_test::test_camera();
   const std::vector<Eigen::Vector3f> points = {
       {0, 0, 80}, {90, 20, 10}, {-40, -70, 150}, {60, -60, 45}, {-100, 30, 200}};
   int checked = 0;
-  const sim::Scene base = simcam_test::scene_with(sim::ObjectKind::kBox);
+  const sim::Scene& base = simcam_test::scene_with(sim::ObjectKind::kBox);
   for (double angle : {0.0, 37.5, 121.0, 250.0, 333.3}) {
-    const sim::RenderImage without = sim::render(base, cam, angle);
+    sim::Scene scene = base;
+    scene.textures.push_back(cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 255)));
     for (const auto& p : points) {
-      sim::Scene scene = base;
-      scene.textures.push_back(cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 255)));
       sim::Mesh m = marker(cam, angle, p);
       m.texture = static_cast<int>(scene.textures.size()) - 1;
       scene.turning.push_back(m);
-      const sim::RenderImage r = sim::render(scene, cam, angle);
+    }
+    const sim::RenderImage without = sim::render(base, cam, angle);
+    const sim::RenderImage r = sim::render(scene, cam, angle);
+    for (const auto& p : points) {
       Eigen::Vector2d expected;
       ASSERT_TRUE(sim::project_platter_point(cam, angle, p.cast<double>(), &expected));
-      // Occluded (the box in front of it): the depth there is nearer than the marker's.
       const double z = (sim::camera_from_platter(cam, angle) * p.cast<double>()).z();
       const cv::Point px(int(expected.x()), int(expected.y()));
       if (!cv::Rect(0, 0, cam.width, cam.height).contains(px)) continue;
-      if (r.depth.at<float>(px) < z - 2) continue;
-      const cv::Point2d found = changed_centroid(r.colour, without.colour);
+      if (r.depth.at<float>(px) < z - 2) continue;  // behind the box
+      const cv::Point2d found = changed_centroid(r.colour, without.colour, expected);
       EXPECT_NEAR(found.x, expected.x(), 1.0) << "angle " << angle << " point " << p.transpose();
       EXPECT_NEAR(found.y, expected.y(), 1.0) << "angle " << angle << " point " << p.transpose();
       EXPECT_NEAR(r.depth.at<float>(px), z, 1.5);
@@ -71,7 +76,7 @@ TEST(RenderGeometry, MarkersAppearWhereTheGroundTruthCameraProjectsThem) {
 TEST(RenderGeometry, EveryObjectPixelLiesOnTheObjectsSurface) {
   // Back-project object pixels with their depth: each must land on the box (80 × 60 × 70 mm).
   const sim::PinholeCamera cam = simcam_test::test_camera();
-  const sim::Scene scene = simcam_test::scene_with(sim::ObjectKind::kBox);
+  const sim::Scene& scene = simcam_test::scene_with(sim::ObjectKind::kBox);
   const double angle = 28;
   const sim::RenderImage r = sim::render(scene, cam, angle);
   const Eigen::Isometry3d platter_from_camera = sim::camera_from_platter(cam, angle).inverse();

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include "sim/render.h"
 #include "sim/scene.h"
@@ -23,10 +24,16 @@ inline sim::PinholeCamera test_camera(int width = 640, int height = 480) {
   return c;
 }
 
-inline sim::Scene scene_with(sim::ObjectKind kind) {
-  sim::SceneOptions o;
-  o.objects = {sim::PlacedObject{kind}};
-  return sim::build_scene(o);
+// One object at the centre of the platter; built once per kind (textures take a while).
+inline const sim::Scene& scene_with(sim::ObjectKind kind) {
+  static std::map<sim::ObjectKind, sim::Scene> scenes;
+  auto found = scenes.find(kind);
+  if (found == scenes.end()) {
+    sim::SceneOptions o;
+    o.objects = {sim::PlacedObject{kind}};
+    found = scenes.emplace(kind, sim::build_scene(o)).first;
+  }
+  return found->second;
 }
 
 inline std::filesystem::path bunny_path() {

@@ -55,7 +55,7 @@ Frame expose(const Scene& scene, const PinholeCamera& camera, const PlatterClock
     const double angle = e.samples == 1 ? e.angle_mid_deg : clock.true_angle_deg(t);
     const RenderImage r = render(scene, camera, angle);
     sum += r.colour;
-    cv::add(object_count, r.labels == static_cast<uint8_t>(Part::kObject) / 255, object_count);
+    cv::add(object_count, (r.labels == static_cast<uint8_t>(Part::kObject)) / 255, object_count);
   }
   sum /= e.samples;
   if (settings.noise_sigma > 0) {
