@@ -9,3 +9,17 @@ target_link_libraries(dense_synthetic PUBLIC scanhost_mvs)
 add_executable(dense_mvs_tests patch_match_test.cpp)
 target_link_libraries(dense_mvs_tests PRIVATE dense_synthetic GTest::gtest_main)
 gtest_discover_tests(dense_mvs_tests)
+
+add_executable(dense_pipeline_tests dense_pipeline_test.cpp)
+target_link_libraries(dense_pipeline_tests PRIVATE scanhost_mvs GTest::gtest_main)
+target_compile_definitions(dense_pipeline_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+gtest_discover_tests(dense_pipeline_tests PROPERTIES LABELS slow TIMEOUT 600)
+
+# bench-dense: build it in a Release tree (cmake -DCMAKE_BUILD_TYPE=Release) for figures that
+# mean anything. Not part of `all`.
+find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search segmentation filters)
+add_executable(bench_dense EXCLUDE_FROM_ALL bench_dense.cpp)
+target_include_directories(bench_dense SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(bench_dense PRIVATE dense_synthetic ${PCL_LIBRARIES})
+add_custom_target(bench-dense COMMAND bench_dense DEPENDS bench_dense USES_TERMINAL
+  COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points")

@@ -3,7 +3,7 @@
 // sparse points each one sees, which give the depth range and the neighbour choice.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <opencv2/core.hpp>
 
 #include <filesystem>

@@ -1,0 +1,131 @@
+// The whole dense stage (mvs::run_dense) on templeSparseRing posed from its true cameras, and its
+// errors on bad input: no sparse model, colmap missing or failing.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cloud/ply.h"
+#include "mvs/dense.h"
+#include "sfm/colmap_model.h"
+#include "sfm/ground_truth.h"
+#include "util/process.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("dense_" + std::to_string(::getpid()) + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// <workspace>/sparse from Middlebury's true poses: one PINHOLE camera per view, no points.
+void write_true_model(const fs::path& par, const fs::path& workspace) {
+  sfm::Model model;
+  uint32_t id = 1;
+  for (const sfm::ReferenceView& view : sfm::read_reference_views(par)) {
+    sfm::Camera camera;
+    camera.id = id;
+    camera.width = 640;
+    camera.height = 480;
+    // Middlebury's pixel centres are integers, COLMAP's half-integers.
+    camera.params = {view.k(0, 0), view.k(1, 1), view.k(0, 2) + 0.5, view.k(1, 2) + 0.5};
+    model.cameras[id] = camera;
+    sfm::Image image;
+    image.id = image.camera_id = id;
+    image.name = view.name;
+    image.rotation = Eigen::Quaterniond(view.pose.rotation);
+    image.translation = view.pose.translation;
+    model.images[id++] = image;
+  }
+  sfm::write_text_model(model, workspace / "sparse-text");
+  fs::create_directories(workspace / "sparse");
+  const auto run = util::run_process({"colmap", "model_converter", "--input_path",
+                                      (workspace / "sparse-text").string(), "--output_path",
+                                      (workspace / "sparse").string(), "--output_type", "BIN"});
+  ASSERT_TRUE(run && run->exit_code == 0);
+}
+
+TEST(DenseStage, TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
+  const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
+  if (!fs::exists(data / "templeSR_par.txt")) {
+    GTEST_SKIP() << "reference data missing: " << data.string();
+  }
+  if (!util::find_program("colmap")) GTEST_SKIP() << "colmap is not installed";
+  const fs::path ws = temp_dir("temple");
+  write_true_model(data / "templeSR_par.txt", ws);
+  mvs::DenseOptions options;
+  options.workspace = ws;
+  options.image_dir = data;
+  options.max_image_size = 320;  // keeps the test fast; the scanner's default is 640
+  options.mvs.patch_match.iterations = 4;
+  options.colmap_cuda = false;
+  options.mesh = true;
+  std::vector<std::string> lines;
+  const mvs::DenseResult result =
+      mvs::run_dense(options, [&](const std::string& line) { lines.push_back(line); });
+  EXPECT_EQ(result.engine, "cpu-patchmatch");
+  EXPECT_EQ(result.mvs.views, 16u);
+  ASSERT_TRUE(result.mesh && fs::exists(*result.mesh));
+  const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
+  ASSERT_TRUE(cloud.has_normals() && cloud.has_colors());
+  ASSERT_GT(cloud.size(), 2000u);
+  // The bounding box in the data set's README.txt.
+  const Eigen::Vector3f low(-0.073568f, 0.021728f, -0.012445f), high(0.028855f, 0.181892f, 0.062736f);
+  size_t inside = 0;
+  for (const auto& p : cloud.points) {
+    inside += (p.array() >= low.array()).all() && (p.array() <= high.array()).all();
+  }
+  EXPECT_GE(double(inside), 0.99 * double(cloud.size())) << inside << " of " << cloud.size();
+  ASSERT_EQ(result.clean.steps.size(), 2u);
+  EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
+  mvs::add_dense_metrics(result, ws / "metrics.json");
+  std::ifstream in(ws / "metrics.json");
+  const nlohmann::json metrics = nlohmann::json::parse(in);
+  EXPECT_EQ(metrics["dense"]["cleanup"][1]["points_after"], cloud.size());
+  EXPECT_GE(metrics["dense"]["stages"].size(), 4u);
+  fs::remove_all(ws);
+}
+
+TEST(DenseStage, BadInputsGiveClearErrors) {
+  const fs::path ws = temp_dir("bad");
+  mvs::DenseOptions options;
+  options.workspace = ws;
+  options.image_dir = ws;
+  try {
+    mvs::run_dense(options, nullptr);
+    FAIL() << "no sparse model accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no sparse model"), std::string::npos) << e.what();
+  }
+  // A model, but colmap missing or failing.
+  sfm::Model model;
+  sfm::Camera camera;
+  camera.id = 1;
+  camera.width = camera.height = 10;
+  camera.params = {10, 10, 5, 5};
+  model.cameras[1] = camera;
+  fs::create_directories(ws / "sparse");
+  for (const char* name : {"cameras.bin", "images.bin", "points3D.bin"}) {
+    std::ofstream(ws / "sparse" / name, std::ios::binary).write("\0\0\0\0\0\0\0\0", 8);
+  }
+  options.colmap = "no-such-colmap-program";
+  EXPECT_THROW(mvs::run_dense(options, nullptr), sfm::ColmapError);
+  options.colmap = "false";  // exits 1 at every stage
+  try {
+    mvs::run_dense(options, nullptr);
+    FAIL() << "a failing colmap accepted";
+  } catch (const sfm::ColmapError& e) {
+    EXPECT_NE(std::string(e.what()).find("image_undistorter"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(mvs::poisson_trim_for(1000), 0);
+  EXPECT_GT(mvs::poisson_trim_for(1000000), mvs::poisson_trim_for(1000));
+  fs::remove_all(ws);
+}
+
+}  // namespace
