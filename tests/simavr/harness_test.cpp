@@ -3,6 +3,7 @@
 // and hang() ending in a watchdog reset that the chip reports in MCUSR.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <memory>
 
@@ -98,6 +99,15 @@ TEST_F(Harness, ResetPinIsAnExternalReset) {
   ASSERT_TRUE(second) << avrsim::transcript(*console);
   EXPECT_EQ(board->last_reset_cause(), avrsim::ResetCause::kExternal);
   EXPECT_EQ(second->field("mcusr"), "02") << "EXTRF";
+}
+
+TEST_F(Harness, RealtimeModeNeverRunsAheadOfTheWallClock) {
+  board->set_realtime(true);
+  const auto start = std::chrono::steady_clock::now();
+  board->run_for(SimulatedBoard::cycles_of(0.2));
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+  EXPECT_GE(wall.count(), 0.2 - 0.001) << "simulated time got ahead of wall time";
+  EXPECT_GE(board->seconds(), 0.2);
 }
 
 }  // namespace
