@@ -94,9 +94,14 @@ int main(int argc, char** argv) {
     double plain_s = 0, ours_s = 0;
     const report::Metrics plain = plain_colmap(input, ws / "plain", &plain_s);
     print("colmap_exhaustive", plain, plain_s);
-    const report::Metrics turntable = ours(command, &ours_s);
-    print("scanhost_incremental", turntable, ours_s);
-    std::cout << "speedup_incremental=" << plain_s / ours_s << '\n';
+    try {
+      const report::Metrics turntable = ours(command, &ours_s);
+      print("scanhost_incremental", turntable, ours_s);
+      std::cout << "speedup_incremental=" << plain_s / ours_s << '\n';
+    } catch (const sfm::ColmapError&) {
+      // The mapper cannot start on this set (dinoSparseRing): nothing registered.
+      std::cout << "scanhost_incremental_registered=0\n";
+    }
 
     if (argc > 3) {
       sfm::CalibrateCommand calibrate;

@@ -252,7 +252,14 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
     }
     if (known_camera) map_args = concat(map_args, fixed_intrinsics_flags("Mapper.ba_"));
     fs::create_directories(ws / "mapper");
-    colmap.run("mapping", "mapper", map_args);
+    try {
+      colmap.run("mapping", "mapper", map_args);
+    } catch (const ColmapError& e) {
+      throw ColmapError(std::string(e.what()) +
+                        "\nThe mapper found no starting pair (too little texture?). Calibrate the "
+                        "turntable (scanhost calibrate) so that poses come from the commanded "
+                        "angles.");
+    }
     const fs::path best = pick_mapper_model(ws / "mapper");
     if (known_camera) {
       copy_model(best, result.model_dir);
