@@ -11,6 +11,8 @@
 #include <string>
 #include <thread>
 
+#include <unistd.h>
+
 #include "capture/scan_loop.h"
 #include "fake_turntable.h"
 #include "profile/machine_profile.h"
