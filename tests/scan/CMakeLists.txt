@@ -19,10 +19,11 @@ file(MAKE_DIRECTORY ${scan_tmp})
 file(WRITE ${scan_tmp}/bad.toml "images = 80\n[shots]\nreshoot = 2\n")
 file(WRITE ${scan_tmp}/pickup/0000.jpg "a folder camera opens on this (the port fails first)")
 function(scan_cli_test name expect)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:scanhost> ${ARGN}"
+  string(JOIN " " arguments ${ARGN})
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:scanhost> ${arguments}"
     "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 endfunction()
-scan_cli_test(scan_cli_bad_flag "images: Value many could not be converted|could not be converted" scan --images many)
+scan_cli_test(scan_cli_bad_flag "Could not convert: --images = many" scan --images many)
 scan_cli_test(scan_cli_bad_config "shots.reshoot is not a known key" scan --config ${scan_tmp}/bad.toml)
 scan_cli_test(scan_cli_bad_value "images must be in 1..3600" scan --images 0 --no-reconstruct)
 scan_cli_test(scan_cli_bad_direction "--direction must be .ccw. or .cw." scan --direction up)
