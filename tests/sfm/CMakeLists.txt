@@ -44,7 +44,8 @@ if(EXISTS ${middlebury}/templeSparseRing)
   set_tests_properties(sfm_cli_colmap_missing PROPERTIES
     PASS_REGULAR_EXPRESSION "not found in PATH: install COLMAP 3.8, Debian package colmap")
 endif()
-add_test(NAME sfm_cli_plain_folder_needs_out COMMAND scanhost reconstruct ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME sfm_cli_plain_folder_needs_out
+  COMMAND scanhost reconstruct ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(sfm_cli_plain_folder_needs_out PROPERTIES
   PASS_REGULAR_EXPRESSION "no images|give --out")
 add_test(NAME sfm_cli_calibrate_without_model COMMAND scanhost calibrate ${CMAKE_CURRENT_SOURCE_DIR}

@@ -35,9 +35,9 @@ report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, d
   colmap.run("features", "feature_extractor",
              {"--database_path", db, "--image_path", images, "--ImageReader.single_camera", "1",
               "--SiftExtraction.use_gpu", "0", "--SiftExtraction.num_threads", "2"});
-  colmap.run("matching", "exhaustive_matcher",
-             {"--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads",
-              "2"});
+  colmap.run(
+      "matching", "exhaustive_matcher",
+      {"--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", "2"});
   try {
     colmap.run("mapping", "mapper",
                {"--database_path", db, "--image_path", images, "--output_path",

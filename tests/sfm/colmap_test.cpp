@@ -25,7 +25,8 @@ sfm::Model small_model() {
     image.id = id;
     image.camera_id = camera.id;
     image.name = "images/000" + std::to_string(id) + ".jpg";
-    image.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.25 * id, Eigen::Vector3d(0, 1, 0.2).normalized()));
+    image.rotation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.25 * id, Eigen::Vector3d(0, 1, 0.2).normalized()));
     image.translation = Eigen::Vector3d(0.5 * id, -0.25, 4.0);
     image.observations = {{{100.5, 200.25}, 7}, {{300.0, 50.0}, sfm::Observation::kNoPoint}};
     model.images[id] = image;
@@ -48,9 +49,9 @@ TEST(ColmapModel, BinaryReaderReadsWhatColmapWrites) {
   const sfm::Model written = small_model();
   sfm::write_text_model(written, dir.path() / "text");
   std::filesystem::create_directories(dir.path() / "bin");
-  const auto converted = util::run_process(
-      {"colmap", "model_converter", "--input_path", (dir.path() / "text").string(),
-       "--output_path", (dir.path() / "bin").string(), "--output_type", "BIN"});
+  const auto converted = util::run_process({"colmap", "model_converter", "--input_path",
+                                            (dir.path() / "text").string(), "--output_path",
+                                            (dir.path() / "bin").string(), "--output_type", "BIN"});
   ASSERT_TRUE(converted && converted->exit_code == 0) << (converted ? converted->output : "");
   ASSERT_TRUE(sfm::has_binary_model(dir.path() / "bin"));
 

@@ -68,7 +68,8 @@ Synthetic synthetic() {
   }
   s.result.mode = "incremental";
   s.result.pairs = 16;
-  s.result.stages = {{"features", 1.5, "logs/features.log"}, {"matching", 2.5, "logs/matching.log"}};
+  s.result.stages = {{"features", 1.5, "logs/features.log"},
+                     {"matching", 2.5, "logs/matching.log"}};
   return s;
 }
 

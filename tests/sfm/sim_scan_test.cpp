@@ -44,9 +44,9 @@ std::vector<cv::Mat> write_sim_scan(const fs::path& root) {
     labels.push_back(image.labels);
   }
   // The virtual camera's intrinsics are known, as a calibrated camera's would be in scan.json.
-  const nlohmann::json intrinsics = {{"model", "PINHOLE"}, {"width", camera.width},
-                                     {"height", camera.height}, {"fx", camera.fx},
-                                     {"fy", camera.fy}, {"cx", camera.cx}, {"cy", camera.cy}};
+  const nlohmann::json intrinsics = {
+      {"model", "PINHOLE"}, {"width", camera.width}, {"height", camera.height}, {"fx", camera.fx},
+      {"fy", camera.fy},    {"cx", camera.cx},       {"cy", camera.cy}};
   std::ofstream(root / "scan.json")
       << nlohmann::json{{"format", 1}, {"images", kShots}, {"camera", intrinsics}}.dump();
   return labels;

@@ -31,16 +31,18 @@ inline std::filesystem::path middlebury(const std::string& set) {
   return std::filesystem::path(SCANNER_DATA_DIR) / "middlebury" / set;
 }
 
-inline bool have_colmap() { return util::find_program("colmap").has_value(); }
+inline bool have_colmap() {
+  return util::find_program("colmap").has_value();
+}
 
 }  // namespace sfm_test
 
 // Skips the test, naming what is missing, when COLMAP or a data set is absent.
-#define SFM_REQUIRE_COLMAP()                                                          \
-  do {                                                                                \
+#define SFM_REQUIRE_COLMAP()                                                             \
+  do {                                                                                   \
     if (!sfm_test::have_colmap()) GTEST_SKIP() << "colmap not in PATH (Debian: colmap)"; \
   } while (0)
-#define SFM_REQUIRE_DATA(dir)                                                                \
-  do {                                                                                       \
+#define SFM_REQUIRE_DATA(dir)                                                                     \
+  do {                                                                                            \
     if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "reference data missing: " << (dir); \
   } while (0)

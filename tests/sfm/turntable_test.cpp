@@ -169,8 +169,9 @@ TEST(TurntableCalibration, PosesFromAnglesMatchTheRingItWasFittedFrom) {
   camera.fx = camera.fy = 800;
   camera.cx = 320;
   camera.cy = 240;
-  const sfm::TurntableCalibration cal = sfm::calibrate_turntable(
-      truth, angles, std::vector<bool>(angles.size(), false), {0.4, -0.2, 1.0}, camera, "synthetic");
+  const sfm::TurntableCalibration cal =
+      sfm::calibrate_turntable(truth, angles, std::vector<bool>(angles.size(), false),
+                               {0.4, -0.2, 1.0}, camera, "synthetic");
   EXPECT_NEAR(cal.radius, 5.0, 1e-9);
   EXPECT_NEAR(cal.height, 1.5, 1e-9);
 

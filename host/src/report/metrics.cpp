@@ -63,7 +63,8 @@ Metrics compute_metrics(const scan::ScanInput& input, const sfm::ReconstructResu
   m.points = result.model.points.size();
   m.mean_reprojection_error_px = mean_reprojection_error(result.model, &m.observations);
   if (m.points) m.mean_track_length = static_cast<double>(m.observations) / m.points;
-  if (m.registered) m.mean_observations_per_image = static_cast<double>(m.observations) / m.registered;
+  if (m.registered)
+    m.mean_observations_per_image = static_cast<double>(m.observations) / m.registered;
 
   // Shots in capture order; the registered ones feed the ring fit and the reference comparison.
   std::vector<size_t> registered_shots;
@@ -144,7 +145,8 @@ Metrics compute_metrics(const scan::ScanInput& input, const sfm::ReconstructResu
 json to_json(const Metrics& m) {
   json stages = json::array();
   for (const sfm::StageTiming& stage : m.stages) {
-    stages.push_back({{"name", stage.name}, {"seconds", stage.seconds}, {"log", stage.log.string()}});
+    stages.push_back(
+        {{"name", stage.name}, {"seconds", stage.seconds}, {"log", stage.log.string()}});
   }
   json shots = json::array();
   for (const ShotFigures& s : m.shots) {
@@ -170,8 +172,8 @@ json to_json(const Metrics& m) {
               {"stages", stages},
               {"total_seconds", m.total_seconds},
               {"shots", shots}};
-  doc["initial_pair"] = m.initial_pair ? json{m.initial_pair->first, m.initial_pair->second}
-                                       : json(nullptr);
+  doc["initial_pair"] =
+      m.initial_pair ? json{m.initial_pair->first, m.initial_pair->second} : json(nullptr);
   doc["ring"] = nullptr;
   if (m.ring) {
     doc["ring"] = {{"radius", m.ring->radius},
@@ -236,12 +238,11 @@ void print_table(const Metrics& m, std::ostream& out) {
   out << fmt::format("\n{:<22}{:>5}{:>11}{:>11}{:>9}{:>11}{:>9}\n", "shot", "reg", "commanded",
                      "measured", "error", "pos err", "rot err");
   for (const ShotFigures& s : m.shots) {
-    out << fmt::format("{:<22}{:>5}{:>11}{:>11}{:>9}{:>11}{:>9}\n", s.name,
-                       s.registered ? "yes" : "NO", optional_text(s.commanded_deg, "{:.2f}"),
-                       optional_text(s.measured_deg, "{:.2f}"),
-                       optional_text(s.angle_error_deg, "{:+.3f}"),
-                       optional_text(s.position_error, "{:.4g}"),
-                       optional_text(s.rotation_error_deg, "{:.3f}"));
+    out << fmt::format(
+        "{:<22}{:>5}{:>11}{:>11}{:>9}{:>11}{:>9}\n", s.name, s.registered ? "yes" : "NO",
+        optional_text(s.commanded_deg, "{:.2f}"), optional_text(s.measured_deg, "{:.2f}"),
+        optional_text(s.angle_error_deg, "{:+.3f}"), optional_text(s.position_error, "{:.4g}"),
+        optional_text(s.rotation_error_deg, "{:.3f}"));
   }
 }
 

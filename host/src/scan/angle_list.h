@@ -2,7 +2,8 @@
 //   NAME ANGLE_DEG            (separated by spaces, tabs or a comma; '#' starts a comment)
 //   LAT LON NAME              (Middlebury's *_ang.txt: the longitude is the ring angle)
 // Middlebury's gantry takes a view at positive latitude as the view at (-lat, lon + 180) turned
-// 180° in the image plane, so such a line gives the angle lon + 180 and marks the image upside down.
+// 180° in the image plane, so such a line gives the angle lon + 180 and marks the image upside
+// down.
 #pragma once
 
 #include <filesystem>

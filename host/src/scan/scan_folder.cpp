@@ -45,9 +45,8 @@ Shot shot_from_journal_line(const json& line, const fs::path& root) {
 }  // namespace
 
 bool ScanInput::has_angles() const {
-  return !shots.empty() && std::all_of(shots.begin(), shots.end(), [](const Shot& s) {
-    return s.commanded_deg.has_value();
-  });
+  return !shots.empty() && std::all_of(shots.begin(), shots.end(),
+                                       [](const Shot& s) { return s.commanded_deg.has_value(); });
 }
 
 bool is_image_file(const fs::path& path) {
@@ -118,8 +117,7 @@ ScanInput read_scan_folder(const fs::path& dir) {
   const int declared = header.value("images", static_cast<int>(input.shots.size()));
   if (declared != static_cast<int>(input.shots.size())) {
     throw std::runtime_error(scan_json.string() + " declares " + std::to_string(declared) +
-                             " images but the journal lists " +
-                             std::to_string(input.shots.size()));
+                             " images but the journal lists " + std::to_string(input.shots.size()));
   }
   if (fs::is_regular_file(dir / "background.jpg")) input.background = dir / "background.jpg";
   return input;

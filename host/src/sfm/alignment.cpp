@@ -45,7 +45,8 @@ PoseErrors compare_poses(const std::vector<Pose>& estimated, const std::vector<P
   for (size_t i = 0; i < estimated.size(); ++i) {
     const Pose aligned = errors.alignment.apply(estimated[i]);
     errors.position_error.push_back((aligned.center() - reference[i].center()).norm());
-    errors.rotation_error_deg.push_back(rotation_angle_deg(aligned.rotation, reference[i].rotation));
+    errors.rotation_error_deg.push_back(
+        rotation_angle_deg(aligned.rotation, reference[i].rotation));
   }
   const double n = static_cast<double>(estimated.size());
   for (size_t i = 0; i < estimated.size(); ++i) {

@@ -14,7 +14,9 @@ struct Similarity {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 
-  Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return scale * rotation * x + translation; }
+  Eigen::Vector3d apply(const Eigen::Vector3d& x) const {
+    return scale * rotation * x + translation;
+  }
   // The pose seen in the target frame.
   Pose apply(const Pose& pose) const;
 };
@@ -25,8 +27,8 @@ Similarity align_points(const std::vector<Eigen::Vector3d>& from,
                         const std::vector<Eigen::Vector3d>& to);
 
 struct PoseErrors {
-  Similarity alignment;                  // estimated frame -> reference frame
-  std::vector<double> position_error;    // per pose, reference units
+  Similarity alignment;                // estimated frame -> reference frame
+  std::vector<double> position_error;  // per pose, reference units
   std::vector<double> rotation_error_deg;
   double max_position_error = 0;
   double max_rotation_error_deg = 0;

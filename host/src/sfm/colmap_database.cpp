@@ -39,7 +39,9 @@ ColmapDatabase::ColmapDatabase(const std::filesystem::path& path) : path_(path) 
   }
 }
 
-ColmapDatabase::~ColmapDatabase() { sqlite3_close(db_); }
+ColmapDatabase::~ColmapDatabase() {
+  sqlite3_close(db_);
+}
 
 std::vector<DatabaseImage> ColmapDatabase::images() const {
   std::vector<DatabaseImage> images;

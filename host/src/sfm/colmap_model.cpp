@@ -123,7 +123,8 @@ void read_points(const fs::path& path, Model& model) {
       element.image_id = in.read<uint32_t>();
       element.point2d_index = in.read<uint32_t>();
       const auto image = model.images.find(element.image_id);
-      if (image == model.images.end() || element.point2d_index >= image->second.observations.size()) {
+      if (image == model.images.end() ||
+          element.point2d_index >= image->second.observations.size()) {
         in.fail("point " + std::to_string(point.id) + " observed by an unknown image or point");
       }
     }
@@ -136,11 +137,16 @@ void read_points(const fs::path& path, Model& model) {
 
 std::string camera_model_name(CameraModel model) {
   switch (model) {
-    case CameraModel::kSimplePinhole: return "SIMPLE_PINHOLE";
-    case CameraModel::kPinhole: return "PINHOLE";
-    case CameraModel::kSimpleRadial: return "SIMPLE_RADIAL";
-    case CameraModel::kRadial: return "RADIAL";
-    case CameraModel::kOpenCv: return "OPENCV";
+    case CameraModel::kSimplePinhole:
+      return "SIMPLE_PINHOLE";
+    case CameraModel::kPinhole:
+      return "PINHOLE";
+    case CameraModel::kSimpleRadial:
+      return "SIMPLE_RADIAL";
+    case CameraModel::kRadial:
+      return "RADIAL";
+    case CameraModel::kOpenCv:
+      return "OPENCV";
   }
   throw std::runtime_error("camera model id " + std::to_string(static_cast<int>(model)) +
                            " is not supported");
@@ -148,7 +154,8 @@ std::string camera_model_name(CameraModel model) {
 
 CameraModel camera_model_from_name(const std::string& name) {
   for (int id = 0; id <= static_cast<int>(CameraModel::kOpenCv); ++id) {
-    if (camera_model_name(static_cast<CameraModel>(id)) == name) return static_cast<CameraModel>(id);
+    if (camera_model_name(static_cast<CameraModel>(id)) == name)
+      return static_cast<CameraModel>(id);
   }
   throw std::runtime_error("camera model " + name + " is not supported");
 }
@@ -167,8 +174,10 @@ Eigen::Vector2d Camera::project(const Eigen::Vector3d& p) const {
   const double r2 = u * u + v * v;
   const std::vector<double>& k = params;
   switch (model) {
-    case CameraModel::kSimplePinhole: return {k[0] * u + k[1], k[0] * v + k[2]};
-    case CameraModel::kPinhole: return {k[0] * u + k[2], k[1] * v + k[3]};
+    case CameraModel::kSimplePinhole:
+      return {k[0] * u + k[1], k[0] * v + k[2]};
+    case CameraModel::kPinhole:
+      return {k[0] * u + k[2], k[1] * v + k[3]};
     case CameraModel::kSimpleRadial: {
       const double scale = 1 + k[3] * r2;
       return {k[0] * u * scale + k[1], k[0] * v * scale + k[2]};
@@ -235,7 +244,8 @@ void write_text_model(const Model& model, const fs::path& dir) {
     const char* separator = "";
     for (const Observation& obs : image.observations) {
       images << separator << obs.xy.x() << ' ' << obs.xy.y() << ' '
-             << (obs.point3d_id == Observation::kNoPoint ? -1 : static_cast<int64_t>(obs.point3d_id));
+             << (obs.point3d_id == Observation::kNoPoint ? -1
+                                                         : static_cast<int64_t>(obs.point3d_id));
       separator = " ";
     }
     images << '\n';

@@ -44,7 +44,8 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
                   "Turntable calibration (default "
                   "~/.config/scanhost/turntable-calibration.json when present)");
   sub->add_flag("--uncalibrated", command->uncalibrated, "Ignore any turntable calibration");
-  sub->add_flag("!--no-masks", command->masks, "Extract features everywhere, not only on the object");
+  sub->add_flag("!--no-masks", command->masks,
+                "Extract features everywhere, not only on the object");
   sub->add_option("--neighbours", command->neighbours,
                   "Match each image with this many on either side")
       ->check(CLI::Range(1, 1000));

@@ -18,8 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-scan::ScanInput open_with_angles(const fs::path& dir,
-                                 const std::optional<fs::path>& angles_file) {
+scan::ScanInput open_with_angles(const fs::path& dir, const std::optional<fs::path>& angles_file) {
   scan::ScanInput input = scan::open_input(dir);
   if (angles_file) scan::apply_angles(input, scan::read_angle_list(*angles_file));
   return input;
@@ -86,9 +85,9 @@ void print_calibration(const TurntableCalibration& cal, const fs::path& path, st
                      cal.camera.width, cal.camera.height, cal.camera.fx, cal.camera.fy,
                      cal.camera.cx, cal.camera.cy);
   if (cal.camera.model == "SIMPLE_RADIAL") out << fmt::format(" k1 {:.5f}", cal.camera.k1);
-  out << fmt::format("\n  ring radius {:.5g}, height {:.5g}, residual {:.3g} ({:.2f} % of radius)\n",
-                     cal.radius, cal.height, cal.ring_rms_residual,
-                     100 * cal.ring_rms_residual / cal.radius);
+  out << fmt::format(
+      "\n  ring radius {:.5g}, height {:.5g}, residual {:.3g} ({:.2f} % of radius)\n", cal.radius,
+      cal.height, cal.ring_rms_residual, 100 * cal.ring_rms_residual / cal.radius);
   out << fmt::format("  angle error vs commanded {:.3f}° RMS; turning sign {:+d}\n",
                      cal.rms_angle_error_deg, cal.angle_sign);
   out << "  stored in " << path.string() << '\n';
@@ -143,8 +142,9 @@ TurntableCalibration calibration_from_model(const scan::ScanInput& input, const 
     flips.push_back(shot.upside_down);
   }
   if (poses.size() < 3) {
-    throw std::runtime_error("fewer than 3 registered images have a commanded angle (give "
-                             "--angles for a plain folder)");
+    throw std::runtime_error(
+        "fewer than 3 registered images have a commanded angle (give "
+        "--angles for a plain folder)");
   }
   return calibrate_turntable(poses, angles, flips, median_point(model),
                              intrinsics_of(model.cameras.begin()->second),
@@ -171,7 +171,8 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
   SparseStage stage{open_with_angles(command.input, command.angles), {}, {}, {}};
   const scan::ScanInput& input = stage.input;
   ReconstructOptions options;
-  options.workspace = stage.workspace = workspace_for(command.input, input.is_scan_folder, command.out);
+  options.workspace = stage.workspace =
+      workspace_for(command.input, input.is_scan_folder, command.out);
   options.neighbours = command.neighbours;
   options.masks = command.masks;
   options.threads = command.threads;
@@ -181,7 +182,8 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
     const fs::path path = command.calibration ? *command.calibration : default_calibration_path();
     if (command.calibration || fs::exists(path)) {
       if (!input.has_angles() && !command.calibration) {
-        out << "turntable calibration " << path.string() << " not used: the images have no angles\n";
+        out << "turntable calibration " << path.string()
+            << " not used: the images have no angles\n";
       } else {
         options.calibration = load_calibration(path);
         out << "using turntable calibration " << path.string() << '\n';
@@ -220,8 +222,8 @@ int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostre
     const TurntableCalibration cal =
         command.ground_truth
             ? calibration_from_reference(input, *command.ground_truth)
-            : calibration_from_model(input, workspace_for(command.input, input.is_scan_folder,
-                                                          command.out));
+            : calibration_from_model(
+                  input, workspace_for(command.input, input.is_scan_folder, command.out));
     if (cal.ring_rms_residual > kMaxRingResidualRatio * cal.radius) {
       throw std::runtime_error(fmt::format(
           "the camera centres are {:.1f} % of the radius off a ring (limit {:.0f} %): this "

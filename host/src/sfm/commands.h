@@ -18,12 +18,12 @@ class App;
 namespace sfm {
 
 struct ReconstructCommand {
-  std::filesystem::path input;  // scan folder or plain folder of images
-  std::optional<std::filesystem::path> out;  // default <scan>/reconstruction; required for plain
-  std::optional<std::filesystem::path> angles;        // angle list for a plain folder
+  std::filesystem::path input;                  // scan folder or plain folder of images
+  std::optional<std::filesystem::path> out;     // default <scan>/reconstruction; required for plain
+  std::optional<std::filesystem::path> angles;  // angle list for a plain folder
   std::optional<std::filesystem::path> ground_truth;  // reference poses (Middlebury *_par.txt)
   std::optional<std::filesystem::path> calibration;   // default: default_calibration_path()
-  bool uncalibrated = false;  // ignore any turntable calibration
+  bool uncalibrated = false;                          // ignore any turntable calibration
   bool masks = true;
   size_t neighbours = 3;
   int threads = 2;

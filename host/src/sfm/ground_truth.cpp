@@ -19,7 +19,8 @@ std::vector<ReferenceView> parse_reference_views(const std::string& text,
     double t[3];
     bool ok = static_cast<bool>(in >> view.name);
     for (int i = 0; i < 9 && ok; ++i) ok = static_cast<bool>(in >> view.k(i / 3, i % 3));
-    for (int i = 0; i < 9 && ok; ++i) ok = static_cast<bool>(in >> view.pose.rotation(i / 3, i % 3));
+    for (int i = 0; i < 9 && ok; ++i)
+      ok = static_cast<bool>(in >> view.pose.rotation(i / 3, i % 3));
     for (int i = 0; i < 3 && ok; ++i) ok = static_cast<bool>(in >> t[i]);
     if (!ok) throw std::runtime_error(source + ": view " + std::to_string(v + 1) + " incomplete");
     view.pose.translation = Eigen::Vector3d(t[0], t[1], t[2]);

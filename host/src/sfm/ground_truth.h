@@ -18,7 +18,8 @@ struct ReferenceView {
 };
 
 // Parses the file's text; `source` names it in errors. Throws std::runtime_error.
-std::vector<ReferenceView> parse_reference_views(const std::string& text, const std::string& source);
+std::vector<ReferenceView> parse_reference_views(const std::string& text,
+                                                 const std::string& source);
 std::vector<ReferenceView> read_reference_views(const std::filesystem::path& path);
 
 // PINHOLE intrinsics from a view's K, for an image of the given size.

@@ -14,8 +14,8 @@
 namespace sfm {
 
 struct MaskOptions {
-  int working_side = 1024;     // masks are computed at this longest side, then scaled up
-  int threshold = 30;          // grey-level difference (largest over the channels) that is object
+  int working_side = 1024;       // masks are computed at this longest side, then scaled up
+  int threshold = 30;            // grey-level difference (largest over the channels) that is object
   double close_fraction = 0.03;  // closing kernel, fraction of the image diagonal
   double grow_fraction = 0.01;   // final dilation, so features on the silhouette are kept
   double min_kept_fraction = 0.005;  // a mask keeping less than this is not trusted
@@ -29,8 +29,8 @@ cv::Mat temporal_median(const std::vector<cv::Mat>& images);
 cv::Mat object_mask(const cv::Mat& image, const cv::Mat& background, const MaskOptions& options);
 
 struct MaskSummary {
-  std::string background_source;    // "background photo <path>" or "temporal median of N images"
-  double mean_kept_fraction = 0;    // share of the image that the masks keep, averaged
+  std::string background_source;       // "background photo <path>" or "temporal median of N images"
+  double mean_kept_fraction = 0;       // share of the image that the masks keep, averaged
   std::vector<std::string> untrusted;  // images whose mask kept almost nothing: written all-keep
 };
 

@@ -26,8 +26,8 @@ void write_lines(const fs::path& path, const std::vector<std::string>& lines) {
 
 // Removes what an earlier run left in the workspace (only the names this pipeline writes).
 void clear_workspace(const fs::path& workspace) {
-  for (const char* name : {"database.db", "image-list.txt", "pairs.txt", "masks", "logs",
-                           "mapper", "posed", "triangulated", "sparse"}) {
+  for (const char* name : {"database.db", "image-list.txt", "pairs.txt", "masks", "logs", "mapper",
+                           "posed", "triangulated", "sparse"}) {
     fs::remove_all(workspace / name);
   }
 }
@@ -57,8 +57,8 @@ std::string join_params(const std::vector<double>& params) {
 
 // COLMAP's refinement flags for the camera: fixed when its intrinsics are known.
 std::vector<std::string> fixed_intrinsics_flags(const std::string& prefix) {
-  return {"--" + prefix + "refine_focal_length", "0", "--" + prefix + "refine_principal_point",
-          "0", "--" + prefix + "refine_extra_params", "0"};
+  return {"--" + prefix + "refine_focal_length", "0", "--" + prefix + "refine_principal_point", "0",
+          "--" + prefix + "refine_extra_params", "0"};
 }
 
 std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -151,20 +151,27 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
       options.calibration ? std::optional(options.calibration->camera) : input.camera;
   if (known_camera) check_image_size(input, *known_camera);
 
-  std::vector<std::string> extract = {
-      "--database_path", database.string(),           "--image_path",
-      input.image_dir.string(), "--image_list_path",   (ws / "image-list.txt").string(),
-      "--ImageReader.single_camera", "1",              "--SiftExtraction.use_gpu",
-      "0",                      "--SiftExtraction.num_threads", threads};
+  std::vector<std::string> extract = {"--database_path",
+                                      database.string(),
+                                      "--image_path",
+                                      input.image_dir.string(),
+                                      "--image_list_path",
+                                      (ws / "image-list.txt").string(),
+                                      "--ImageReader.single_camera",
+                                      "1",
+                                      "--SiftExtraction.use_gpu",
+                                      "0",
+                                      "--SiftExtraction.num_threads",
+                                      threads};
   if (known_camera) {
-    extract = concat(extract, {"--ImageReader.camera_model", known_camera->model,
-                               "--ImageReader.camera_params",
-                               join_params(colmap_params(*known_camera))});
+    extract =
+        concat(extract, {"--ImageReader.camera_model", known_camera->model,
+                         "--ImageReader.camera_params", join_params(colmap_params(*known_camera))});
   }
   if (options.masks) {
     say(options, "masks: " + std::to_string(names.size()) + " images");
-    result.masks = write_masks(input.image_dir, names, input.background, ws / "masks",
-                               options.mask_options);
+    result.masks =
+        write_masks(input.image_dir, names, input.background, ws / "masks", options.mask_options);
     extract = concat(extract, {"--ImageReader.mask_path", (ws / "masks").string()});
   }
   colmap.run("features", "feature_extractor", extract);
@@ -212,12 +219,12 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
     write_text_model(posed, ws / "posed");
     fs::create_directories(ws / "triangulated");
     fs::create_directories(result.model_dir);
-    colmap.run("triangulation", "point_triangulator",
-               concat({"--database_path", database.string(), "--image_path",
-                       input.image_dir.string(), "--input_path", (ws / "posed").string(),
-                       "--output_path", (ws / "triangulated").string(), "--Mapper.num_threads",
-                       threads},
-                      fixed_intrinsics_flags("Mapper.ba_")));
+    colmap.run(
+        "triangulation", "point_triangulator",
+        concat({"--database_path", database.string(), "--image_path", input.image_dir.string(),
+                "--input_path", (ws / "posed").string(), "--output_path",
+                (ws / "triangulated").string(), "--Mapper.num_threads", threads},
+               fixed_intrinsics_flags("Mapper.ba_")));
     // The turntable gives the poses: the adjustment moves the points only. Freeing the poses
     // too let the sparse rings drift (temple: rotation errors from 0.25° to 1.9°), because a
     // single bundle_adjuster pass does not filter outliers and retriangulate as the mapper does.
@@ -236,19 +243,19 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
       verified[{std::min(a, b), std::max(a, b)}] = geometry;
     }
     std::vector<std::string> map_args = {
-        "--database_path", database.string(),   "--image_path", input.image_dir.string(),
-        "--output_path",   (ws / "mapper").string(), "--Mapper.num_threads", threads,
+        "--database_path", database.string(), "--image_path", input.image_dir.string(),
+        "--output_path", (ws / "mapper").string(), "--Mapper.num_threads", threads,
         // Few neighbours see each point on a sparse ring: accept a pose from fewer inliers.
         "--Mapper.abs_pose_min_num_inliers", "15"};
     if (const auto initial = choose_initial_pair(angles, verified, options.initial_pair_min_deg,
                                                  options.initial_pair_max_deg)) {
       result.initial_pair = {names[initial->first], names[initial->second]};
-      say(options, "mapper: starting from " + names[initial->first] + " and " +
-                       names[initial->second]);
-      map_args = concat(map_args, {"--Mapper.init_image_id1",
-                                   std::to_string(ids.image_of_shot[initial->first]),
-                                   "--Mapper.init_image_id2",
-                                   std::to_string(ids.image_of_shot[initial->second])});
+      say(options,
+          "mapper: starting from " + names[initial->first] + " and " + names[initial->second]);
+      map_args =
+          concat(map_args,
+                 {"--Mapper.init_image_id1", std::to_string(ids.image_of_shot[initial->first]),
+                  "--Mapper.init_image_id2", std::to_string(ids.image_of_shot[initial->second])});
     }
     if (known_camera) map_args = concat(map_args, fixed_intrinsics_flags("Mapper.ba_"));
     fs::create_directories(ws / "mapper");

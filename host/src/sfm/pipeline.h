@@ -22,12 +22,12 @@
 namespace sfm {
 
 struct ReconstructOptions {
-  std::filesystem::path workspace;                 // created; earlier results in it are replaced
+  std::filesystem::path workspace;                  // created; earlier results in it are replaced
   std::optional<TurntableCalibration> calibration;  // poses from the commanded angles
-  size_t neighbours = 3;      // each shot is matched with this many on either side in angle
-  bool masks = true;          // object masks from the background
+  size_t neighbours = 3;  // each shot is matched with this many on either side in angle
+  bool masks = true;      // object masks from the background
   MaskOptions mask_options;
-  int threads = 2;            // for COLMAP's extraction, matching and mapping; -1: all cores
+  int threads = 2;                   // for COLMAP's extraction, matching and mapping; -1: all cores
   double initial_pair_min_deg = 20;  // the mapper's first pair is this far apart at least...
   double initial_pair_max_deg = 60;  // ...and at most
   std::string colmap = "colmap";     // program name or path
@@ -39,9 +39,9 @@ struct ReconstructResult {
   std::string mode;  // "incremental" or "calibrated"
   std::vector<StageTiming> stages;
   std::optional<MaskSummary> masks;
-  size_t pairs = 0;  // image pairs matched
+  size_t pairs = 0;                                                 // image pairs matched
   std::optional<std::pair<std::string, std::string>> initial_pair;  // incremental only
-  std::filesystem::path model_dir;  // <workspace>/sparse
+  std::filesystem::path model_dir;                                  // <workspace>/sparse
 };
 
 // Runs the whole sparse reconstruction. Throws ColmapError (stage failed, colmap missing) or

@@ -83,7 +83,8 @@ RingFit fit_ring(const std::vector<Eigen::Vector3d>& centers,
   const Eigen::Vector3d u = svd.matrixU().col(0), v = svd.matrixU().col(1);
 
   std::vector<Eigen::Vector2d> in_plane;
-  for (const Eigen::Vector3d& p : centers) in_plane.emplace_back((p - mean).dot(u), (p - mean).dot(v));
+  for (const Eigen::Vector3d& p : centers)
+    in_plane.emplace_back((p - mean).dot(u), (p - mean).dot(v));
   const Eigen::Vector3d circle = fit_circle_2d(in_plane);
 
   RingFit fit;

@@ -60,8 +60,7 @@ Pose TurntableCalibration::pose_at(double commanded_deg, bool upside_down) const
   const Eigen::Matrix3d at_zero = !upside_down          ? rotation_at_zero
                                   : upside_down_at_zero ? *upside_down_at_zero
                                                         : roll(true) * rotation_at_zero;
-  return Pose::from_center(at_zero * turn.transpose(),
-                           turn * Eigen::Vector3d(radius, 0, height));
+  return Pose::from_center(at_zero * turn.transpose(), turn * Eigen::Vector3d(radius, 0, height));
 }
 
 TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,

@@ -19,8 +19,8 @@ namespace sfm {
 
 struct TurntableCalibration {
   scan::CameraIntrinsics camera;
-  double radius = 0;  // camera centre's distance from the axis
-  double height = 0;  // camera centre above the origin, along z
+  double radius = 0;   // camera centre's distance from the axis
+  double height = 0;   // camera centre above the origin, along z
   int angle_sign = 1;  // the camera's angle about z is angle_sign * commanded angle
   Eigen::Matrix3d rotation_at_zero = Eigen::Matrix3d::Identity();  // world to camera, angle 0
   // The same for shots taken upside down, when it was fitted from some: Middlebury's gantry turns
