@@ -16,6 +16,7 @@
 #include "capture/scan_loop.h"
 #include "fake_turntable.h"
 #include "profile/machine_profile.h"
+#include "spdlog/spdlog.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -36,7 +37,7 @@ class BenchCamera : public camera::Camera {
     std::this_thread::sleep_for(std::chrono::milliseconds(exposure_ms_));
     const cv::Mat turn = cv::getRotationMatrix2D(cv::Point2f(960, 540), angle, 1.0);
     cv::Mat view;
-    cv::warpAffine(texture_, view, turn, texture_.size());
+    cv::warpAffine(texture_, view, turn, texture_.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
     camera::Frame frame;
     cv::imencode(".jpg", view, frame.encoded, {cv::IMWRITE_JPEG_QUALITY, 90});
     seconds += std::chrono::duration<double>(Clock::now() - start).count();
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   const std::string profile_path = argc > 1 ? argv[1] : MACHINE_PROFILE_PATH;
   const int images = argc > 2 ? std::atoi(argv[2]) : 80;
   const profile::MachineProfile p = profile::load_profile(profile_path);
+  spdlog::set_level(spdlog::level::warn);  // only the figures on stdout
   const double deg_per_step = 360.0 / p.steps_per_platter_rev();
 
   fakes::FakeTurntable board;
