@@ -8,3 +8,23 @@ add_executable(sim_simulator_tests simulator_test.cpp)
 target_link_libraries(sim_simulator_tests PRIVATE scanhost_sim scanhost_board GTest::gtest_main)
 target_compile_definitions(sim_simulator_tests PRIVATE MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
 gtest_discover_tests(sim_simulator_tests PROPERTIES TIMEOUT 60)
+
+# `scanhost sim` as a child process, and the real-binary mode (skips without turntable.elf).
+set(sim_elf "")
+if(SCANNER_HAVE_FIRMWARE AND SCANNER_HAVE_SIMAVR)
+  set(sim_elf ${FIRMWARE_ELF})
+endif()
+add_executable(sim_command_tests sim_command_test.cpp)
+target_link_libraries(sim_command_tests PRIVATE scanhost_sim scanhost_board GTest::gtest_main)
+target_compile_definitions(sim_command_tests PRIVATE
+  SCANHOST_PATH="$<TARGET_FILE:scanhost>" FIRMWARE_ELF_PATH="${sim_elf}"
+  MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
+add_dependencies(sim_command_tests scanhost)
+gtest_discover_tests(sim_command_tests PROPERTIES TIMEOUT 60)
+
+add_test(NAME scanhost_sim_bad_rate_fails COMMAND scanhost sim --drop 2)
+set_tests_properties(scanhost_sim_bad_rate_fails PROPERTIES WILL_FAIL ON)
+add_test(NAME scanhost_sim_link_over_a_file_fails
+  COMMAND scanhost sim --no-camera --link ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+set_tests_properties(scanhost_sim_link_over_a_file_fails PROPERTIES
+  PASS_REGULAR_EXPRESSION "exists and is not a symbolic link")

@@ -42,5 +42,7 @@ target_link_libraries(scanhost_sim PUBLIC scanhost_profile scanhost_sim_camera f
                       CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:turntable_simavr>)
 target_compile_definitions(scanhost_sim PRIVATE
   $<$<TARGET_EXISTS:turntable_simavr>:SCANNER_HAVE_SIMAVR>
-  SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}")
+  SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}"
+  SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+target_link_libraries(scanhost PRIVATE scanhost_sim)
 # --- end of the simulated turntable block -------------------------------------------------------

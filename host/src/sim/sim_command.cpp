@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
 
+#include "sim/scene.h"
 #include "sim/simulator.h"
 
 namespace sim {
@@ -20,7 +22,31 @@ struct SimFlags {
   std::string profile_path = SCANNER_MACHINE_PROFILE;
   double stall_deg = 0;
   double duration_s = 0;
+  bool no_camera = false;
+  std::vector<std::string> objects;
+  std::string bunny = SCANNER_DATA_DIR "/meshes/bunny.ply";
 };
+
+// The scene's objects from --object names, side by side on the platter; the bunny by default
+// when its PLY is there, else the vase.
+void configure_camera(SimFlags& flags) {
+  SimCameraOptions& c = flags.options.camera;
+  c.enabled = !flags.no_camera;
+  if (!c.enabled) return;
+  c.scene.bunny_ply = flags.bunny;
+  c.server.faults.seed = flags.options.seed;
+  c.scene.platter_diameter_mm = static_cast<float>(flags.options.profile.platter_diameter_mm);
+  if (flags.objects.empty()) flags.objects.push_back(std::filesystem::exists(flags.bunny) ? "bunny" : "vase");
+  c.scene.objects.clear();
+  const float spacing = 90.0f;
+  for (size_t i = 0; i < flags.objects.size(); ++i) {
+    PlacedObject placed;
+    placed.kind = parse_object_kind(flags.objects[i]);
+    const float x = spacing * (static_cast<float>(i) - (flags.objects.size() - 1) / 2.0f);
+    placed.offset_mm = Eigen::Vector2f(x, 0);
+    c.scene.objects.push_back(placed);
+  }
+}
 
 // The one-line summary printed at exit (and read by the tests).
 void print_stats(const SimStats& s, std::ostream& out) {
@@ -40,9 +66,14 @@ int run_sim(SimFlags& flags, CLI::App& sub) {
   try {
     flags.options.profile = profile::load_profile(flags.profile_path);
     if (sub.count("--stall-at") > 0) flags.options.mechanical.stall_deg = flags.stall_deg;
+    configure_camera(flags);
     Simulator simulator(flags.options);
     std::cout << "pty " << simulator.device() << "\n";
     if (!simulator.link().empty()) std::cout << "link " << simulator.link() << "\n";
+    if (simulator.camera_port() != 0) {
+      std::cout << "camera " << flags.options.camera.server.bind_address << ":" << simulator.camera_port()
+                << "\n";
+    }
     std::cout << "mode " << (flags.options.firmware_elf.empty() ? "host-core" : "firmware " + flags.options.firmware_elf)
               << " speed " << flags.options.speedup << std::endl;
     std::signal(SIGINT, on_signal);
@@ -53,6 +84,11 @@ int run_sim(SimFlags& flags, CLI::App& sub) {
     }
     simulator.stop();
     print_stats(simulator.stats(), std::cout);
+    if (simulator.camera_port() != 0) {
+      const CameraServerCounts cc = simulator.camera_counts();
+      std::cout << "camera_stats captures=" << cc.captures << " timeouts=" << cc.timeouts
+                << " refused=" << cc.refused << " corrupted=" << cc.corrupted << std::endl;
+    }
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "scanhost sim: " << e.what() << "\n";
@@ -97,6 +133,31 @@ void add_sim_command(CLI::App& app, int* exit_code) {
       ->group(faults);
   sub->add_option("--stall-for", o.mechanical.stall_for_s, "Seconds the jam lasts (default: for good)")
       ->check(CLI::NonNegativeNumber)->group(faults);
+  auto* camera = "Virtual camera";
+  SimCameraOptions& c = o.camera;
+  sub->add_flag("--no-camera", flags->no_camera, "Run without the virtual camera")->group(camera);
+  sub->add_option("--camera-port", c.server.port, "TCP port of the camera server (0: any free one)")
+      ->group(camera);
+  sub->add_option("--camera-bind", c.server.bind_address, "Address the camera server binds to")->group(camera);
+  sub->add_option("--camera-token", c.server.token, "Shared token the camera's clients must send")
+      ->group(camera);
+  sub->add_option("--object", flags->objects, "Objects on the platter: bunny, vase, box, plain (low texture)")
+      ->group(camera);
+  sub->add_option("--bunny", flags->bunny, "The bunny's PLY mesh")->group(camera);
+  sub->add_option("--width", c.settings.width, "Image width")->check(CLI::Range(64, 8192))->group(camera);
+  sub->add_option("--height", c.settings.height, "Image height")->check(CLI::Range(48, 8192))->group(camera);
+  sub->add_option("--focal", c.settings.focal_px, "Focal length in pixels at 1280 wide")
+      ->check(CLI::PositiveNumber)->group(camera);
+  sub->add_option("--latency", c.settings.exposure.latency_s, "Trigger-to-exposure latency, seconds")
+      ->check(CLI::NonNegativeNumber)->group(camera);
+  sub->add_option("--exposure", c.settings.exposure.exposure_s, "Exposure time, seconds")
+      ->check(CLI::PositiveNumber)->group(camera);
+  sub->add_option("--camera-timeout-rate", c.server.faults.timeout_rate, "Captures never answered, per request")
+      ->check(CLI::Range(0.0, 1.0))->group(faults);
+  sub->add_option("--camera-refuse-rate", c.server.faults.refuse_rate, "Connections reset at once, per connection")
+      ->check(CLI::Range(0.0, 1.0))->group(faults);
+  sub->add_option("--camera-corrupt-rate", c.server.faults.corrupt_rate, "Captures with a damaged JPEG")
+      ->check(CLI::Range(0.0, 1.0))->group(faults);
   auto* mechanics = "Mechanics";
   sub->add_option("--backlash", o.platter.backlash_deg, "Gear backlash, platter degrees")
       ->check(CLI::NonNegativeNumber)->group(mechanics);

@@ -35,9 +35,22 @@ Simulator::Simulator(const SimOptions& options)
                                         : make_avr_chip(options_.firmware_elf, *platter_);
   chip_->set_pot(options_.pot);
   history_.record(0, platter_->platter_deg());
+  if (options_.camera.enabled) {
+    const SimCameraOptions& c = options_.camera;
+    camera_ = std::make_unique<VirtualCamera>(build_scene(c.scene), make_camera(options_.profile, c.settings),
+                                              c.settings, history_);
+    CameraServerOptions server = c.server;
+    server.width = c.settings.width;
+    server.height = c.settings.height;
+    VirtualCamera* camera = camera_.get();
+    server_ = std::make_unique<CameraServer>(server, [camera] { return camera->capture(); });
+  }
 }
 
-Simulator::~Simulator() { stop(); }
+Simulator::~Simulator() {
+  server_.reset();  // while the loop still runs: a capture in progress waits for its clock
+  stop();
+}
 
 void Simulator::start() {
   if (thread_.joinable()) return;
@@ -146,6 +159,12 @@ SimStats Simulator::stats() const {
   s.from_board = from_board_.counts();
   s.unread_bytes_lost = unread_lost_;
   return s;
+}
+
+uint16_t Simulator::camera_port() const { return server_ ? server_->port() : 0; }
+
+CameraServerCounts Simulator::camera_counts() const {
+  return server_ ? server_->counts() : CameraServerCounts{};
 }
 
 void Simulator::unplug_for(double seconds) {

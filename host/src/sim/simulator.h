@@ -14,14 +14,25 @@
 #include <vector>
 
 #include "profile/machine_profile.h"
+#include "sim/camera_server.h"
 #include "sim/platter.h"
 #include "sim/platter_history.h"
+#include "sim/render_camera.h"
+#include "sim/scene.h"
 #include "sim/serial_faults.h"
 
 namespace sim {
 
 class Chip;
 class PtyMaster;
+
+// The virtual camera on the platter's true angle, served over the network camera protocol.
+struct SimCameraOptions {
+  bool enabled = false;
+  SceneOptions scene;
+  CameraSettings settings;
+  CameraServerOptions server;  // port 0: any free port (Simulator::camera_port())
+};
 
 struct SimOptions {
   profile::MachineProfile profile;
@@ -37,6 +48,7 @@ struct SimOptions {
   std::vector<double> reset_at_s;   // simulated times of chip resets
   int64_t reset_after_steps = -1;   // one reset once the motor has made this many net steps
   uint16_t pot = 512;               // potentiometer on A0, 0..1023
+  SimCameraOptions camera;
 };
 
 struct SimStats {
@@ -76,6 +88,11 @@ class Simulator {
   // The platter's true angle over simulated time, for the virtual camera.
   const PlatterClock& clock() const { return history_; }
   SimStats stats() const;
+  // The camera server's TCP port, 0 without a camera.
+  uint16_t camera_port() const;
+  // The virtual camera (scene, intrinsics) for ground truth; null without one.
+  const VirtualCamera* camera() const { return camera_.get(); }
+  CameraServerCounts camera_counts() const;
 
   // Faults on demand, between two of the loop's slices.
   void unplug_for(double seconds);
@@ -104,6 +121,9 @@ class Simulator {
   bool step_reset_done_ = false;
   uint32_t unplugs_ = 0;
   uint64_t unread_lost_ = 0;
+  // Last, so that they stop before the clock they read goes away.
+  std::unique_ptr<VirtualCamera> camera_;
+  std::unique_ptr<CameraServer> server_;
 };
 
 }  // namespace sim

@@ -1,0 +1,126 @@
+// `scanhost sim` as a user runs it: a child process whose pty (through its --link) the host's
+// real serial code opens; and the real-binary mode, the .elf in simavr moving the same platter.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "board/board_client.h"
+#include "serial/pty_port.h"
+#include "sim/simulator.h"
+
+extern char** environ;
+
+namespace {
+
+// `scanhost sim` with stdout on a pipe; its "key value" start-up lines read up to "mode".
+class SimProcess {
+ public:
+  explicit SimProcess(std::vector<std::string> args) {
+    args.insert(args.begin(), {SCANHOST_PATH, "sim"});
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("pipe");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    if (posix_spawn(&pid_, SCANHOST_PATH, &actions, nullptr, argv.data(), environ) != 0) {
+      throw std::runtime_error("cannot start scanhost");
+    }
+    posix_spawn_file_actions_destroy(&actions);
+    close(fds[1]);
+    out_ = fdopen(fds[0], "r");
+    for (std::string line; (line = read_line()).size() > 0;) {
+      const size_t space = line.find(' ');
+      info[line.substr(0, space)] = line.substr(space + 1);
+      if (line.rfind("mode", 0) == 0) break;
+    }
+  }
+  ~SimProcess() {
+    if (pid_ > 0) stop();
+    if (out_ != nullptr) fclose(out_);
+  }
+  std::string read_line() {
+    char buffer[4096];
+    if (fgets(buffer, sizeof buffer, out_) == nullptr) return "";
+    std::string line(buffer);
+    if (!line.empty() && line.back() == '\n') line.pop_back();
+    return line;
+  }
+  // SIGTERM, then the rest of its output and its exit status.
+  int stop() {
+    kill(pid_, SIGTERM);
+    for (std::string line; !(line = read_line()).empty();) rest += line + "\n";
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::map<std::string, std::string> info;
+  std::string rest;
+
+ private:
+  pid_t pid_ = -1;
+  FILE* out_ = nullptr;
+};
+
+TEST(SimCommand, ServesThePtyAtItsLinkAndReportsAtExit) {
+  const std::string link =
+      (std::filesystem::temp_directory_path() / ("scanhost-sim-" + std::to_string(getpid()))).string();
+  SimProcess sim({"--link", link, "--speed", "4", "--no-camera"});
+  ASSERT_EQ(sim.info["link"], link);
+  EXPECT_TRUE(serial::is_pseudo_terminal(sim.info["pty"]));
+  {
+    auto port = serial::open_port(link, 115200);
+    board::BoardClient client(*port);
+    client.wait_for_boot(5000);
+    EXPECT_EQ(client.command("INFO").get("proto"), "1");
+  }
+  EXPECT_EQ(sim.stop(), 0);
+  EXPECT_NE(sim.rest.find("stats time_s="), std::string::npos) << sim.rest;
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(link))) << "link removed at exit";
+}
+
+TEST(SimCommand, StartsTheCameraServer) {
+  SimProcess sim({"--speed", "2", "--camera-port", "0", "--object", "vase", "--width", "320", "--height", "240"});
+  const std::string camera = sim.info["camera"];
+  ASSERT_NE(camera.find("127.0.0.1:"), std::string::npos) << "camera line: " << camera;
+  EXPECT_GT(std::stoi(camera.substr(camera.find(':') + 1)), 0);
+  EXPECT_EQ(sim.stop(), 0);
+}
+
+// The .elf of this tree in simavr: its L298N pins turn the simulated platter.
+TEST(RealBinaryMode, MovesThePlatterToTheCommandedAngle) {
+  const std::string elf = FIRMWARE_ELF_PATH;
+  if (elf.empty() || !std::filesystem::exists(elf)) {
+    GTEST_SKIP() << "no firmware image (turntable.elf: needs avr-gcc) or no libsimavr";
+  }
+  sim::SimOptions o;
+  o.profile = profile::load_profile(MACHINE_PROFILE_PATH);
+  o.firmware_elf = elf;
+  sim::Simulator simulator(o);
+  simulator.start();
+  auto port = serial::open_port(simulator.device(), 115200);
+  board::BoardClient client(*port);
+  client.wait_for_boot(5000);
+  EXPECT_EQ(client.command("INFO").get("proto"), "1");
+  client.command("MOVE deg=60");
+  const board::BoardLine done = client.wait_event("@done", client.last_seq(), 20000);
+  EXPECT_NEAR(done.get_milli("deg"), 60.0, 0.2);
+  const sim::SimStats s = simulator.stats();
+  EXPECT_EQ(s.lost_steps, 0);
+  EXPECT_NEAR(s.platter_deg, 60.0, 0.3) << "the true angle after the real firmware's move";
+}
+
+}  // namespace
