@@ -62,8 +62,10 @@ TEST(DenseStage, TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
   mvs::DenseOptions options;
   options.workspace = ws;
   options.image_dir = data;
-  options.max_image_size = 320;  // keeps the test fast; the scanner's default is 640
-  options.mvs.patch_match.iterations = 4;
+  // Small and quick for the test (the scanner's default is 640 px, 4 sources, 5 sweeps).
+  options.max_image_size = 240;
+  options.mvs.selection.max_sources = 2;
+  options.mvs.patch_match.iterations = 3;
   options.colmap_cuda = false;
   options.mesh = true;
   std::vector<std::string> lines;

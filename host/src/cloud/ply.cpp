@@ -187,7 +187,7 @@ void read_ply(const std::filesystem::path& path, PointCloud& cloud, TriangleMesh
                 b = property_index(element, "blue");
       const bool normals = nx >= 0 && ny >= 0 && nz >= 0;
       const bool colors = r >= 0 && g >= 0 && b >= 0;
-      cloud.points.reserve(element.count);
+      cloud.points.reserve(std::min<size_t>(element.count, size_t(1) << 24));  // trust no header
       for (size_t i = 0; i < element.count; ++i) {
         reader.read_row(element, scalars, lists);
         cloud.points.emplace_back(scalars[x], scalars[y], scalars[z]);

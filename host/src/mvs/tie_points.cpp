@@ -16,9 +16,13 @@ size_t write_tie_points(const Workspace& ws, const std::vector<DepthNormalMap>& 
   for (auto& [id, image] : model.images) images.push_back(&image);
   uint64_t next_id = 1;
   for (const auto& [id, point] : model.points) next_id = std::max(next_id, id + 1);
+  // Observations in the model camera's pixels, which may be larger than the dense images.
   auto observe = [&](size_t v, const Eigen::Vector3f& xy, uint64_t point_id) {
     sfm::Image& image = *images[v];
-    image.observations.push_back({xy.head<2>().cast<double>(), point_id});
+    const sfm::Camera& camera = model.cameras.at(image.camera_id);
+    const Eigen::Vector2d scale(double(camera.width) / ws.views[v].width(),
+                                double(camera.height) / ws.views[v].height());
+    image.observations.push_back({xy.head<2>().cast<double>().cwiseProduct(scale), point_id});
     return sfm::TrackElement{image.id, uint32_t(image.observations.size() - 1)};
   };
   size_t added = 0;

@@ -60,6 +60,11 @@ Workspace load_workspace(const std::filesystem::path& root) {
     const cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
     if (bgr.empty()) throw std::runtime_error(path.string() + ": missing or not an image");
     bgr.convertTo(view.gray, CV_32F, 1.0 / 255);
+    // image_undistorter --max_image_size shrinks the images, not the model's cameras: scale K as
+    // COLMAP's own MVS does (Camera::Rescale).
+    const sfm::Camera& camera = model.cameras.at(image.camera_id);
+    view.K.row(0) *= float(bgr.cols) / float(camera.width);
+    view.K.row(1) *= float(bgr.rows) / float(camera.height);
     if (has_masks) {
       const auto mask_path = root / "masks" / image.name;
       const cv::Mat mask = cv::imread(mask_path.string(), cv::IMREAD_GRAYSCALE);
