@@ -9,3 +9,9 @@ add_executable(simcam_tests
 target_link_libraries(simcam_tests PRIVATE scanhost_sim_camera opencv_features2d GTest::gtest_main)
 target_compile_definitions(simcam_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
 gtest_discover_tests(simcam_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simcam)
+
+# bench-simcam: build it in a Release tree for figures that mean anything. Not part of `all`.
+add_executable(bench_simcam EXCLUDE_FROM_ALL bench_simcam.cpp)
+target_link_libraries(bench_simcam PRIVATE scanhost_sim_camera)
+add_custom_target(bench-simcam COMMAND bench_simcam DEPENDS bench_simcam USES_TERMINAL
+  COMMENT "bench-simcam: render on all cores vs one core, blurred exposure, capture over TCP")

@@ -32,10 +32,13 @@ Outcomes run(const sim::CameraFaults& faults, int n) {
       ++out.ok;
     } catch (const camera::CameraError& e) {
       const std::string w = e.what();
-      if (w.find("no answer in time") != std::string::npos) ++out.timeout;
+      if (w.find("no answer in time") != std::string::npos)
+        ++out.timeout;
       else if (w.find("refused the connection") != std::string::npos ||
-               w.find("closed the connection") != std::string::npos) ++out.refused;
-      else if (w.find("corrupt image") != std::string::npos) ++out.corrupt;
+               w.find("closed the connection") != std::string::npos)
+        ++out.refused;
+      else if (w.find("corrupt image") != std::string::npos)
+        ++out.corrupt;
       else {
         ++out.other;
         ADD_FAILURE() << "unexpected error: " << w;

@@ -84,7 +84,8 @@ TEST(Exposure, CapturesThePlattersTrueAngleAfterTheLatency) {
   cv::Mat at_exposure, at_trigger;
   sim::render(scene, cam, f.exposure.angle_mid_deg).colour.convertTo(at_exposure, CV_8UC3);
   sim::render(scene, cam, 10 + 30 * 2.0).colour.convertTo(at_trigger, CV_8UC3);
-  EXPECT_LT(cv::norm(f.image, at_exposure, cv::NORM_L1), cv::norm(f.image, at_trigger, cv::NORM_L1) / 3);
+  EXPECT_LT(cv::norm(f.image, at_exposure, cv::NORM_L1),
+            cv::norm(f.image, at_trigger, cv::NORM_L1) / 3);
 }
 
 TEST(Exposure, MaskIsTheObjectsPixels) {

@@ -34,7 +34,8 @@ TEST(GroundTruth, RecordHoldsThePoseThatProjectsPlatterPoints) {
   for (int i = 0; i < 3; ++i) {
     for (int k = 0; k < 3; ++k) r(i, k) = j["R"][i][k].get<double>();
   }
-  const Eigen::Vector3d t(j["t"][0].get<double>(), j["t"][1].get<double>(), j["t"][2].get<double>());
+  const Eigen::Vector3d t(j["t"][0].get<double>(), j["t"][1].get<double>(),
+                          j["t"][2].get<double>());
   const Eigen::Vector3d centre(j["centre_platter"][0].get<double>(),
                                j["centre_platter"][1].get<double>(),
                                j["centre_platter"][2].get<double>());
@@ -72,17 +73,18 @@ TEST(GroundTruth, StoresACapturesRecordAndMaskInTheScanFolder) {
                             sim::make_camera(profile, settings), settings, platter);
   const sim::CaptureResult shot = camera.capture();
   std::map<std::string, std::string> metadata;
-  for (const auto& [k, v] : shot.metadata.items()) metadata[k] = v.is_string() ? v.get<std::string>() : v.dump();
+  for (const auto& [k, v] : shot.metadata.items())
+    metadata[k] = v.is_string() ? v.get<std::string>() : v.dump();
   sim::store_ground_truth(dir / "groundtruth", "0001", metadata);
 
   const nlohmann::json j = sim::read_ground_truth(dir / "groundtruth" / "cameras" / "0001.json");
   EXPECT_NEAR(j["platter_angle_deg"].get<double>(), 30, 1e-9);
-  const cv::Mat mask = cv::imread((dir / "groundtruth" / "masks" / "0001.png").string(),
-                                  cv::IMREAD_UNCHANGED);
+  const cv::Mat mask =
+      cv::imread((dir / "groundtruth" / "masks" / "0001.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(mask.type(), CV_8UC1);
   ASSERT_EQ(mask.size(), cv::Size(320, 240));
-  const cv::Mat labels = sim::render(camera.scene(), camera.camera(), 30).labels ==
-                         uint8_t(sim::Part::kObject);
+  const cv::Mat labels =
+      sim::render(camera.scene(), camera.camera(), 30).labels == uint8_t(sim::Part::kObject);
   EXPECT_EQ(cv::countNonZero(mask != labels), 0);
   EXPECT_THROW(sim::store_ground_truth(dir / "groundtruth", "0002", {{"width", "320"}}),
                std::runtime_error);

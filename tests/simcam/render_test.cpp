@@ -26,8 +26,8 @@ sim::Mesh marker(const sim::PinholeCamera& cam, double angle_deg, const Eigen::V
 
 // Centroid of the pixels near `around` where two renders differ, or (-1, -1) when none do.
 cv::Point2d changed_centroid(const cv::Mat& a, const cv::Mat& b, const Eigen::Vector2d& around) {
-  const cv::Rect window = cv::Rect(int(around.x()) - 10, int(around.y()) - 10, 21, 21) &
-                          cv::Rect(0, 0, a.cols, a.rows);
+  const cv::Rect window =
+      cv::Rect(int(around.x()) - 10, int(around.y()) - 10, 21, 21) & cv::Rect(0, 0, a.cols, a.rows);
   cv::Mat diff;
   cv::absdiff(a(window), b(window), diff);
   cv::Mat grey;

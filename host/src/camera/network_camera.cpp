@@ -1,7 +1,7 @@
 #include "camera/network_camera.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <zlib.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "camera/network_socket.h"
 
@@ -24,7 +24,8 @@ NetworkCameraOptions parse_camera_address(const std::string& address) {
     if (close == std::string::npos) throw CameraError("camera address '" + address + "': no ']'");
     host = address.substr(1, close - 1);
     if (close + 1 < address.size()) {
-      if (address[close + 1] != ':') throw CameraError("camera address '" + address + "': bad port");
+      if (address[close + 1] != ':')
+        throw CameraError("camera address '" + address + "': bad port");
       port = address.substr(close + 2);
     }
   } else if (const size_t colon = address.rfind(':'); colon != std::string::npos) {
@@ -127,8 +128,8 @@ Frame NetworkCamera::capture() {
   } catch (const NetError& e) {
     throw CameraError(who + ": the image transfer broke off: " + e.what());
   }
-  const uLong crc = crc32(crc32(0L, Z_NULL, 0), frame.encoded.data(),
-                          static_cast<uInt>(frame.encoded.size()));
+  const uLong crc =
+      crc32(crc32(0L, Z_NULL, 0), frame.encoded.data(), static_cast<uInt>(frame.encoded.size()));
   if (crc != h["crc32"].get<uint64_t>()) {
     throw CameraError(who + ": corrupt image: CRC-32 mismatch");
   }

@@ -21,10 +21,10 @@ using Kind = NetError::Kind;
 using Clock = std::chrono::steady_clock;
 
 [[noreturn]] void fail_errno(const std::string& what, int err) {
-  const Kind kind = err == ECONNREFUSED ? Kind::kRefused
+  const Kind kind = err == ECONNREFUSED                   ? Kind::kRefused
                     : (err == ECONNRESET || err == EPIPE) ? Kind::kReset
-                    : err == ETIMEDOUT ? Kind::kTimeout
-                                       : Kind::kOther;
+                    : err == ETIMEDOUT                    ? Kind::kTimeout
+                                                          : Kind::kOther;
   throw NetError(kind, what + ": " + std::strerror(err));
 }
 
@@ -33,8 +33,10 @@ bool wait_for(int fd, short events, int stop_fd, uint32_t timeout_ms) {
   pollfd fds[2] = {{fd, events, 0}, {stop_fd, POLLIN, 0}};
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    const int r = poll(fds, stop_fd >= 0 ? 2 : 1, static_cast<int>(std::max<int64_t>(0, left.count())));
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    const int r =
+        poll(fds, stop_fd >= 0 ? 2 : 1, static_cast<int>(std::max<int64_t>(0, left.count())));
     if (r < 0 && errno == EINTR) continue;
     if (r < 0) fail_errno("poll", errno);
     if (stop_fd >= 0 && fds[1].revents) throw NetError(Kind::kStopped, "stopped");
@@ -91,8 +93,8 @@ Socket connect_tcp(const std::string& host, uint16_t port, uint32_t timeout_ms) 
     }
     if (!wait_for(s.fd(), POLLOUT, -1, timeout_ms)) {
       freeaddrinfo(found);
-      throw NetError(Kind::kTimeout, where + ": no connection within " +
-                                         std::to_string(timeout_ms) + " ms");
+      throw NetError(Kind::kTimeout,
+                     where + ": no connection within " + std::to_string(timeout_ms) + " ms");
     }
     int err = 0;
     socklen_t len = sizeof err;
@@ -117,7 +119,8 @@ Socket listen_tcp(const std::string& bind_address, uint16_t port) {
   hints.ai_socktype = SOCK_STREAM;
   hints.ai_flags = AI_PASSIVE | AI_NUMERICHOST;
   addrinfo* found = nullptr;
-  if (const int r = getaddrinfo(bind_address.c_str(), std::to_string(port).c_str(), &hints, &found)) {
+  if (const int r =
+          getaddrinfo(bind_address.c_str(), std::to_string(port).c_str(), &hints, &found)) {
     throw NetError(Kind::kOther, "listen on " + where + ": " + gai_strerror(r));
   }
   Socket s(::socket(found->ai_family, found->ai_socktype | SOCK_CLOEXEC, found->ai_protocol));
@@ -171,12 +174,14 @@ std::string Reader::line(size_t max_bytes, uint32_t timeout_ms) {
     }
     scanned = buffer_.size();
     if (scanned - start_ >= max_bytes) break;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     try {
       fill(static_cast<uint32_t>(std::max<int64_t>(0, left.count())));
     } catch (const NetError& e) {
       if (e.kind() == Kind::kTimeout) {
-        throw NetError(Kind::kTimeout, "no complete line within " + std::to_string(timeout_ms) + " ms");
+        throw NetError(Kind::kTimeout,
+                       "no complete line within " + std::to_string(timeout_ms) + " ms");
       }
       if (e.kind() == Kind::kClosed && buffer_.size() > start_) {
         throw NetError(Kind::kClosed, "the peer closed the connection inside a line");

@@ -118,7 +118,8 @@ void CameraServer::State::serve(Socket connection) {
         if (e.kind() != NetError::Kind::kTooLong) return;
         count(&CameraServerCounts::rejected);
         const std::string text = error_reply(pc::kErrBadRequest, e.what()).dump() + "\n";
-        camera::net::write_all(connection.fd(), text.data(), text.size(), options.request_timeout_ms);
+        camera::net::write_all(connection.fd(), text.data(), text.size(),
+                               options.request_timeout_ms);
         return;  // the rest of an overlong line cannot be told from a next request
       }
       count(&CameraServerCounts::requests);
@@ -136,7 +137,8 @@ void CameraServer::State::serve(Socket connection) {
       const uint32_t timeout = pc::kTransferTimeoutMs;
       camera::net::write_all(connection.fd(), text.data(), text.size(), timeout);
       if (!reply.payload.empty()) {
-        camera::net::write_all(connection.fd(), reply.payload.data(), reply.payload.size(), timeout);
+        camera::net::write_all(connection.fd(), reply.payload.data(), reply.payload.size(),
+                               timeout);
       }
     }
   } catch (const NetError&) {
@@ -168,8 +170,8 @@ Reply CameraServer::State::answer(const std::string& line) {
   if (!options.token.empty()) {
     const json token = request.value("token", json());
     if (!token.is_string() || !same_token(token.get<std::string>(), options.token)) {
-      return finish(error_reply(pc::kErrBadToken, token.is_null() ? "a token is required"
-                                                                  : "wrong token"));
+      return finish(
+          error_reply(pc::kErrBadToken, token.is_null() ? "a token is required" : "wrong token"));
     }
   }
   const json op = request.value("op", json());
@@ -189,8 +191,8 @@ Reply CameraServer::State::answer(const std::string& line) {
     reply = answer_capture(request);
     return finish(reply.header);
   }
-  return finish(error_reply(pc::kErrUnknownOp, "unknown op '" + op.get<std::string>() +
-                                                   "' (info, capture)"));
+  return finish(
+      error_reply(pc::kErrUnknownOp, "unknown op '" + op.get<std::string>() + "' (info, capture)"));
 }
 
 Reply CameraServer::State::answer_capture(const json& request) {
@@ -224,20 +226,22 @@ Reply CameraServer::State::answer_capture(const json& request) {
   }
   count(&CameraServerCounts::captures);
   if (shot.jpeg.size() > limit) {
-    reply.header = error_reply(pc::kErrTooLarge, "the image has " + std::to_string(shot.jpeg.size()) +
-                                                     " bytes, more than the " +
-                                                     std::to_string(limit) + " allowed");
+    reply.header = error_reply(pc::kErrTooLarge,
+                               "the image has " + std::to_string(shot.jpeg.size()) +
+                                   " bytes, more than the " + std::to_string(limit) + " allowed");
     reply.header["size"] = shot.jpeg.size();
     return reply;
   }
-  const uLong crc = crc32(crc32(0L, Z_NULL, 0), shot.jpeg.data(), static_cast<uInt>(shot.jpeg.size()));
+  const uLong crc =
+      crc32(crc32(0L, Z_NULL, 0), shot.jpeg.data(), static_cast<uInt>(shot.jpeg.size()));
   if (fault < options.faults.timeout_rate + options.faults.corrupt_rate) {
     count(&CameraServerCounts::corrupted);
     corrupt_jpeg(shot.jpeg, static_cast<uint64_t>(fault * 1e18) ^ options.faults.seed);
   }
-  reply.header = {{"v", pc::kVersion}, {"ok", true},         {"op", pc::kOpCapture},
-                  {"format", "jpeg"},  {"size", shot.jpeg.size()}, {"crc32", crc},
-                  {"width", shot.width}, {"height", shot.height}, {"metadata", shot.metadata}};
+  reply.header = {
+      {"v", pc::kVersion},        {"ok", true},   {"op", pc::kOpCapture}, {"format", "jpeg"},
+      {"size", shot.jpeg.size()}, {"crc32", crc}, {"width", shot.width},  {"height", shot.height},
+      {"metadata", shot.metadata}};
   reply.payload = std::move(shot.jpeg);
   return reply;
 }
@@ -272,7 +276,9 @@ CameraServer::~CameraServer() {
   ::close(state_->stop_pipe[1]);
 }
 
-uint16_t CameraServer::port() const { return camera::net::local_port(state_->listener); }
+uint16_t CameraServer::port() const {
+  return camera::net::local_port(state_->listener);
+}
 
 CameraServerCounts CameraServer::counts() const {
   std::lock_guard<std::mutex> lock(state_->mutex);

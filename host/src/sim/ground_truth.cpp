@@ -61,7 +61,8 @@ nlohmann::json ground_truth_json(const PinholeCamera& camera, const Exposure& e)
       {"world_from_camera", isometry_json(camera.world_from_camera)},
       {"camera_from_platter", isometry_json(cam_from_platter)},
       {"colmap_pose", {{"qvec", {q.w(), q.x(), q.y(), q.z()}}, {"tvec", {t.x(), t.y(), t.z()}}}},
-      {"R", {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
+      {"R",
+       {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
       {"t", {t.x(), t.y(), t.z()}},
       {"centre_platter", {centre.x(), centre.y(), centre.z()}},
   };

@@ -18,8 +18,8 @@ namespace sim {
 // Camera settings the machine profile does not hold.
 struct CameraSettings {
   int width = 1280, height = 960;
-  double focal_px = 1400;            // at 1280 pixels wide; scaled with the width
-  double look_at_height_mm = 70;     // the point on the axis the camera aims at
+  double focal_px = 1400;         // at 1280 pixels wide; scaled with the width
+  double look_at_height_mm = 70;  // the point on the axis the camera aims at
   int jpeg_quality = 92;
   ExposureSettings exposure;
 };

@@ -21,10 +21,10 @@ int blur_samples(const Scene& scene, const PinholeCamera& camera, const PlatterC
     hi = std::max(hi, a);
   }
   const double radius = scene.turning_radius_mm;
-  const double nearest = std::max(50.0, camera.world_from_camera.translation().head<2>().norm() -
-                                            radius);
-  const double travel_px = (hi - lo) * M_PI / 180 * radius * std::max(camera.fx, camera.fy) /
-                           nearest;
+  const double nearest =
+      std::max(50.0, camera.world_from_camera.translation().head<2>().norm() - radius);
+  const double travel_px =
+      (hi - lo) * M_PI / 180 * radius * std::max(camera.fx, camera.fy) / nearest;
   const int n = static_cast<int>(std::ceil(travel_px / settings.blur_step_px));
   return std::clamp(n, 1, std::max(1, settings.max_blur_samples));
 }

@@ -14,11 +14,11 @@
 namespace sim {
 
 struct ExposureSettings {
-  double latency_s = 0.05;        // trigger to the opening of the shutter
-  double exposure_s = 1.0 / 60;   // shutter open
-  double noise_sigma = 2.0;       // sensor noise, standard deviation in 8-bit levels
-  int max_blur_samples = 48;      // most sub-frames averaged for one exposure
-  double blur_step_px = 0.5;      // sub-frames so dense that no point moves further between two
+  double latency_s = 0.05;       // trigger to the opening of the shutter
+  double exposure_s = 1.0 / 60;  // shutter open
+  double noise_sigma = 2.0;      // sensor noise, standard deviation in 8-bit levels
+  int max_blur_samples = 48;     // most sub-frames averaged for one exposure
+  double blur_step_px = 0.5;     // sub-frames so dense that no point moves further between two
 };
 
 // When the exposure of a trigger at trigger_s happened (simulated seconds) and where the

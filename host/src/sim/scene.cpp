@@ -93,10 +93,18 @@ Scene build_scene(const SceneOptions& o) {
     const PlacedObject& obj = o.objects[i];
     Mesh mesh;
     switch (obj.kind) {
-      case ObjectKind::kBunny: mesh = make_bunny(o.bunny_ply, o.bunny_height_mm); break;
-      case ObjectKind::kVase: mesh = make_vase(); break;
-      case ObjectKind::kBox: mesh = make_box(Eigen::Vector3f(80, 60, 70)); break;
-      case ObjectKind::kPlain: mesh = make_egg(); break;
+      case ObjectKind::kBunny:
+        mesh = make_bunny(o.bunny_ply, o.bunny_height_mm);
+        break;
+      case ObjectKind::kVase:
+        mesh = make_vase();
+        break;
+      case ObjectKind::kBox:
+        mesh = make_box(Eigen::Vector3f(80, 60, 70));
+        break;
+      case ObjectKind::kPlain:
+        mesh = make_egg();
+        break;
     }
     mesh = placed(std::move(mesh), obj);
     mesh.part = Part::kObject;

@@ -50,7 +50,7 @@ struct Scene {
   std::vector<Mesh> turning;      // platter frame
   std::vector<Mesh> fixed;        // world frame
   Light light;
-  float turning_radius_mm = 0;    // largest distance of turning geometry from the axis
+  float turning_radius_mm = 0;  // largest distance of turning geometry from the axis
 
   // The objects (Part::kObject) of the turning meshes merged into one mesh, platter frame.
   Mesh object_mesh() const;
@@ -65,7 +65,7 @@ ObjectKind parse_object_kind(const std::string& name);
 struct PlacedObject {
   ObjectKind kind = ObjectKind::kBunny;
   Eigen::Vector2f offset_mm = Eigen::Vector2f::Zero();  // position on the platter
-  float yaw_deg = 0;                                   // turn about the platter's axis
+  float yaw_deg = 0;                                    // turn about the platter's axis
 };
 
 struct SceneOptions {
@@ -74,8 +74,8 @@ struct SceneOptions {
   float bunny_height_mm = 120;
   float platter_diameter_mm = 260;  // machine profile [platter] diameter_mm
   float platter_thickness_mm = 12;
-  float base_height_mm = 30;        // fixed pedestal between the table and the platter
-  float wall_distance_mm = 420;     // backdrop behind the axis, opposite the camera
+  float base_height_mm = 30;     // fixed pedestal between the table and the platter
+  float wall_distance_mm = 420;  // backdrop behind the axis, opposite the camera
   uint32_t texture_seed = 1;
 };
 

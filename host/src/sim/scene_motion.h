@@ -26,7 +26,8 @@ class WallTime {
   explicit WallTime(double speedup = 1.0)
       : start_(std::chrono::steady_clock::now()), speedup_(speedup) {}
   double now_s() const {
-    return speedup_ * std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return speedup_ *
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
   double speedup() const { return speedup_; }
 

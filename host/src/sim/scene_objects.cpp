@@ -80,8 +80,10 @@ Mesh make_revolution(const std::vector<std::pair<float, float>>& profile, int se
   if (!close_ends) return mesh;
   // End discs get their own vertices: a sharp edge, flat normals.
   Mesh caps;
-  if (profile.front().first > 0) add_disc(caps, profile.front().first, profile.front().second, segments);
-  if (profile.back().first > 0) add_disc(caps, profile.back().first, profile.back().second, segments);
+  if (profile.front().first > 0)
+    add_disc(caps, profile.front().first, profile.front().second, segments);
+  if (profile.back().first > 0)
+    add_disc(caps, profile.back().first, profile.back().second, segments);
   caps.compute_normals();
   mesh.append(caps);
   return mesh;

@@ -104,8 +104,8 @@ void draw_wood(cv::Mat& t, cv::RNG& rng) {
   }
   for (int i = 0; i < n * n / 40000; ++i) {
     const cv::Size axes(rng.uniform(10, 40), rng.uniform(4, 12));
-    cv::ellipse(t, random_point(rng, n), axes, rng.uniform(-10, 10), 0, 360,
-                cv::Scalar(20, 40, 70), 3, cv::LINE_AA);
+    cv::ellipse(t, random_point(rng, n), axes, rng.uniform(-10, 10), 0, 360, cv::Scalar(20, 40, 70),
+                3, cv::LINE_AA);
   }
   finish(t, rng, 5, 1.2);
 }
@@ -116,14 +116,24 @@ cv::Mat make_texture(TextureStyle style, uint32_t seed, int size) {
   cv::RNG rng(0x9E3779B97F4A7C15ull ^ (uint64_t{seed} * 1000003u + static_cast<int>(style)));
   cv::Mat t(size, size, CV_8UC3);
   switch (style) {
-    case TextureStyle::kSpeckled: draw_speckled(t, rng); break;
-    case TextureStyle::kRubberMat: draw_rubber_mat(t, rng); break;
-    case TextureStyle::kPosters: draw_posters(t, rng); break;
-    case TextureStyle::kWood: draw_wood(t, rng); break;
+    case TextureStyle::kSpeckled:
+      draw_speckled(t, rng);
+      break;
+    case TextureStyle::kRubberMat:
+      draw_rubber_mat(t, rng);
+      break;
+    case TextureStyle::kPosters:
+      draw_posters(t, rng);
+      break;
+    case TextureStyle::kWood:
+      draw_wood(t, rng);
+      break;
     case TextureStyle::kMatte:
       t = smooth_noise(rng, size, 3, 186, 192);
       break;
-    case TextureStyle::kFlatWhite: t.setTo(cv::Scalar::all(255)); break;
+    case TextureStyle::kFlatWhite:
+      t.setTo(cv::Scalar::all(255));
+      break;
   }
   return t;
 }
