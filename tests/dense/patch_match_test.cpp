@@ -140,14 +140,17 @@ TEST(RunMvs, WritesMapsThatFuseOntoTheSphere) {
   EXPECT_EQ(summary.views, 10u);
   EXPECT_EQ(lines.size(), 12u);  // a line per view, the geometric pass and the tie points
   ASSERT_TRUE(fs::exists(root / "stereo/depth_maps" / (views[0].name + ".geometric.bin")));
+  // 3 pixels per point, not COLMAP's 5: these views are tiny and see each spot 2 or 3 times.
   const auto run = util::run_process({"colmap", "stereo_fusion", "--workspace_path", root.string(),
                                       "--input_type", "geometric", "--output_path",
-                                      (root / "fused.ply").string()});
+                                      (root / "fused.ply").string(),
+                                      "--StereoFusion.min_num_pixels", "3"});
   ASSERT_TRUE(run && run->exit_code == 0) << (run ? run->output : "");
   const cloud::PointCloud fused = cloud::read_ply_cloud(root / "fused.ply");
   ASSERT_GT(fused.size(), 300u);
   size_t on_surface = 0;
-  for (const auto& p : fused.points) on_surface += std::abs(p.norm() - sphere.radius) < 0.006f;
+  // Within 5 % of the radius, about a pixel of these 96x72 views.
+  for (const auto& p : fused.points) on_surface += std::abs(p.norm() - sphere.radius) < 0.015f;
   EXPECT_GT(on_surface, fused.size() * 95 / 100);
   EXPECT_THROW(mvs::run_mvs(root / "missing", options, nullptr), std::runtime_error);
   fs::remove_all(root);
