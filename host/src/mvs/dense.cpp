@@ -96,7 +96,8 @@ DenseResult run_dense(const DenseOptions& o, const Progress& progress) {
   colmap.run("dense_fusion", "stereo_fusion",
              {"--workspace_path", dense.string(), "--workspace_format", "COLMAP", "--input_type",
               "geometric", "--output_path", fused.string(), "--StereoFusion.num_threads",
-              std::to_string(o.threads)});
+              std::to_string(o.threads), "--StereoFusion.min_num_pixels",
+              std::to_string(o.fusion_min_pixels)});
   const cloud::PointCloud raw = cloud::read_ply_cloud(fused);
   result.fused_points = raw.size();
   if (raw.empty()) {

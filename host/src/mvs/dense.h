@@ -22,6 +22,7 @@ struct DenseOptions {
   int max_image_size = 640;         // longest side of the dense images (0: as captured)
   MvsOptions mvs;
   cloud::CleanOptions clean;
+  int fusion_min_pixels = 5;       // stereo_fusion's min_num_pixels (COLMAP's default)
   bool mesh = false;
   std::optional<int> mesh_trim;     // poisson_mesher's trim; default from the cloud's size
   std::optional<bool> colmap_cuda;  // default: ask `colmap -h`
