@@ -71,6 +71,12 @@ TEST(ScanCommand, InterruptedScanSaysHowToResumeAndResumeFinishesIt) {
   app::ScanRequest resume;
   resume.resume = dir.string();
   resume.no_reconstruct = true;
+  resume.images = 5;
+  fakes::FakeTurntable other;
+  const Outcome conflicting = scan(resume, other);
+  EXPECT_EQ(conflicting.status, 2) << "a resumed scan keeps its own N";
+  EXPECT_NE(conflicting.err.find("differs from the 8"), std::string::npos) << conflicting.err;
+  resume.images.reset();
   fakes::FakeTurntable board2;
   const Outcome second = scan(resume, board2);
   ASSERT_EQ(second.status, 0) << second.err;

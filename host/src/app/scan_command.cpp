@@ -163,6 +163,11 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
   try {
     if (!request.resume.empty()) {
       folder = capture::ScanFolder::open_for_resume(request.resume);
+      if (request.images && *request.images != folder->manifest().images) {
+        err << "scanhost scan: --images " << *request.images << " differs from the "
+            << folder->manifest().images << " of the scan being resumed\n";
+        return 2;
+      }
       if (folder->complete()) {
         out << request.resume << " is complete (" << folder->next_index() << " shots): nothing to do\n";
         return 0;
