@@ -124,7 +124,16 @@ TEST(Simulator, TheHostRidesOutDamagedBytes) {
   copts.reply_timeout_ms = 200;
   copts.retries = 20;
   board::BoardClient client(*port, copts);
-  for (int i = 0; i < 30; ++i) EXPECT_EQ(client.command("INFO").get("proto"), "1");
+  std::string damaged;
+  client.on_damaged_line([&](const std::string& raw) { damaged += raw + "|"; });
+  for (int i = 0; i < 30; ++i) {
+    try {
+      EXPECT_EQ(client.command("INFO").get("proto"), "1");
+    } catch (const std::exception& e) {
+      const sim::SimStats s = simulator.stats();
+      FAIL() << e.what() << " after " << i << " commands; resets " << s.resets << ", damaged lines: " << damaged;
+    }
+  }
   EXPECT_GT(client.retransmissions(), 0) << "the damage reached the host's retry logic";
   EXPECT_GT(simulator.stats().to_board.dropped + simulator.stats().from_board.dropped, 0u);
 }
