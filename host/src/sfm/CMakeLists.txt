@@ -23,7 +23,7 @@ target_link_libraries(scanhost_report PUBLIC scanhost_sfm PRIVATE fmt::fmt)
 
 find_package(CLI11 CONFIG REQUIRED)
 add_library(scanhost_sfm_commands STATIC commands.cpp command_line.cpp)
-target_link_libraries(scanhost_sfm_commands PUBLIC scanhost_sfm scanhost_report CLI11::CLI11
+target_link_libraries(scanhost_sfm_commands PUBLIC scanhost_sfm scanhost_report scanhost_mvs CLI11::CLI11
   PRIVATE fmt::fmt)
 target_link_libraries(scanhost PRIVATE scanhost_sfm_commands)
 

@@ -28,7 +28,7 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
   auto paths = std::make_shared<PathOptions>();
   CLI::App* sub = app.add_subcommand(
       "reconstruct",
-      "Build the point cloud from a scan folder (so far: the sparse model and its metrics)");
+      "Build the cleaned, coloured point cloud from a scan folder (sparse model, dense cloud, metrics)");
   sub->add_option("dir", command->input, "Scan folder, or a plain folder of images")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -51,6 +51,16 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1, 1000));
   sub->add_option("--threads", command->threads, "Threads for COLMAP (-1: all cores)");
   sub->add_option("--colmap", command->colmap, "COLMAP program");
+  sub->add_flag("!--sparse-only", command->dense, "Stop after the sparse model (no dense cloud)");
+  sub->add_flag("--mesh", command->mesh, "Also a Poisson mesh (mesh.ply) from the cleaned cloud");
+  sub->add_option("--dense-size", command->dense_image_size,
+                  "Longest side of the images for dense stereo (0: as captured)")
+      ->check(CLI::Range(0, 100000));
+  sub->add_option("--dbscan-eps", command->dbscan_eps,
+                  "DBSCAN radius in model units (0: automatic, from the k-distance curve)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--dbscan-min-points", command->dbscan_min_points, "DBSCAN MinPts")
+      ->check(CLI::Range(2, 100000));
   sub->callback([command, paths, exit_code] {
     command->out = optional_path(paths->out);
     command->angles = optional_path(paths->angles);

@@ -7,6 +7,7 @@
 #include <map>
 #include <ostream>
 
+#include "mvs/dense.h"
 #include "report/metrics.h"
 #include "scan/angle_list.h"
 #include "sfm/ground_truth.h"
@@ -199,6 +200,24 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
   return stage;
 }
 
+// The dense stage on the sparse stage's workspace: cloud.ply (and mesh.ply), metrics.json extended.
+mvs::DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& command,
+                                 std::ostream& out) {
+  mvs::DenseOptions options;
+  options.workspace = stage.workspace;
+  options.image_dir = stage.input.image_dir;
+  options.max_image_size = command.dense_image_size;
+  options.mesh = command.mesh;
+  options.clean.dbscan_options.eps = command.dbscan_eps;
+  options.clean.dbscan_options.min_points = command.dbscan_min_points;
+  options.colmap = command.colmap;
+  options.threads = command.threads;
+  const mvs::DenseResult result =
+      mvs::run_dense(options, [&out](const std::string& line) { out << line << '\n' << std::flush; });
+  mvs::add_dense_metrics(result, stage.workspace / "metrics.json");
+  return result;
+}
+
 int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err) {
   try {
     const SparseStage stage = run_sparse_stage(command, out);
@@ -206,6 +225,14 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
     report::print_table(stage.metrics, out);
     out << "\nmodel: " << stage.result.model_dir.string()
         << "\nmetrics: " << (stage.workspace / "metrics.json").string() << '\n';
+    if (!command.dense) return 0;
+    const mvs::DenseResult dense = run_dense_stage(stage, command, out);
+    out << fmt::format("\ndense ({}): {} fused points", dense.engine, dense.fused_points);
+    for (const cloud::CleanStep& step : dense.clean.steps) {
+      out << fmt::format(", {} {} -> {}", step.name, step.before, step.after);
+    }
+    out << fmt::format(" in {:.1f} s\ncloud: {}\n", dense.seconds, dense.cloud.string());
+    if (dense.mesh) out << "mesh: " << dense.mesh->string() << '\n';
     return 0;
   } catch (const std::exception& e) {
     err << "scanhost reconstruct: " << e.what() << '\n';

@@ -28,6 +28,12 @@ struct ReconstructCommand {
   size_t neighbours = 3;
   int threads = 2;
   std::string colmap = "colmap";
+  // The dense stage (mvs::run_dense) after the sparse one.
+  bool dense = true;
+  bool mesh = false;             // also a Poisson mesh
+  int dense_image_size = 640;    // longest side of the dense images (0: as captured)
+  float dbscan_eps = 0;          // 0: automatic, from the k-distance curve
+  size_t dbscan_min_points = 10;
 };
 
 struct CalibrateCommand {
