@@ -12,6 +12,12 @@ target_link_libraries(scan_tests PRIVATE scan_fakes scanhost_scan_commands scanh
   opencv_core opencv_imgcodecs GTest::gtest_main)
 gtest_discover_tests(scan_tests PROPERTIES TIMEOUT 120)
 
+# scan --sim: the built-in simulator through the real pty and network camera code.
+add_executable(scan_sim_tests sim_scan_test.cpp)
+target_link_libraries(scan_sim_tests PRIVATE scanhost_scan_commands scanhost_sim_camera
+  GTest::gtest_main)
+gtest_discover_tests(scan_sim_tests PROPERTIES TIMEOUT 300 LABELS slow)
+
 # The binary: bad flags, a bad config, an absent port, a camera that cannot open. Each must exit
 # non-zero with a message naming what is wrong.
 set(scan_tmp ${CMAKE_CURRENT_BINARY_DIR}/cli)

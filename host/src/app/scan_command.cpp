@@ -10,6 +10,7 @@
 #include <ctime>
 #include <iostream>
 
+#include "app/scan_sim.h"
 #include "capture/camera_factory.h"
 #include "capture/port_choice.h"
 #include "capture/progress.h"
@@ -149,18 +150,25 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     err << "scanhost scan: " << e.what() << "\n";
     return 2;
   }
-  if (request.sim) {
-    err << "scanhost scan: --sim needs the built-in simulator (host/src/sim), which is not in "
-           "this build yet; give --port for a real board\n";
-    return 2;
-  }
   StopSignals signals;
   console_log();
   const ConsoleLogAfter restore_log;
   const std::function<bool()> stop =
       parts.stop_requested ? parts.stop_requested : std::function<bool()>([] { return g_stop.load(); });
   std::optional<capture::ScanFolder> folder;
+  std::unique_ptr<SimulatedScanner> simulator;  // outlives the turntable and camera that use it
   try {
+    if (request.sim) {
+      SimScanOptions sim_options;
+      sim_options.speedup = request.sim_speed;
+      sim_options.object = request.sim_object;
+      sim_options.width = request.sim_width;
+      sim_options.height = request.sim_height;
+      sim_options.bunny_ply = SCANNER_DATA_DIR "/meshes/bunny.ply";
+      simulator = std::make_unique<SimulatedScanner>(machine, sim_options);
+      if (!parts.link) parts.link = capture::make_serial_link(simulator->port(), c.baud);
+      if (!parts.camera) parts.camera = simulator->camera();
+    }
     if (!request.resume.empty()) {
       folder = capture::ScanFolder::open_for_resume(request.resume);
       if (request.images && *request.images != folder->manifest().images) {
@@ -198,6 +206,7 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
                                            manifest);
     }
     start_log(folder->dir());
+    if (simulator) simulator->write_object_mesh(folder->dir() / "groundtruth");
     spdlog::info("scan {} with {} on {}, board {}", folder->dir().string(), parts.camera->describe(),
                  turntable.command("STATUS").raw, identity);
 
@@ -211,6 +220,10 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     options.stop_requested = stop;
     int taken = 0;
     options.on_shot = [&](const capture::ScanFolder& f, double seconds) {
+      if (simulator) {
+        simulator->store_last_capture(f.dir() / "groundtruth",
+                                      fs::path(f.shots().back().file).stem().string());
+      }
       progress.update(f.next_index(), ++taken, f.shots().back().commanded_deg, seconds);
     };
     const capture::ScanSummary summary = capture::run_capture(*folder, turntable, *parts.camera, options);
@@ -251,6 +264,14 @@ void add_scan_command(CLI::App& app, int* exit_code) {
       ->check(CLI::ExistingDirectory)
       ->excludes("--out");
   sub->add_flag("--sim", r->sim, "Scan the built-in simulator instead of a board");
+  sub->add_option("--sim-speed", r->sim_speed, "With --sim: simulated seconds per wall-clock second")
+      ->check(CLI::Range(0.1, 100.0));
+  sub->add_option("--sim-object", r->sim_object, "With --sim: bunny (default), vase, box or plain")
+      ->check(CLI::IsMember({"bunny", "vase", "box", "plain"}));
+  sub->add_option("--sim-width", r->sim_width, "With --sim: the virtual camera's width in pixels")
+      ->check(CLI::Range(64, 8192));
+  sub->add_option("--sim-height", r->sim_height, "With --sim: the virtual camera's height in pixels")
+      ->check(CLI::Range(48, 8192));
   sub->add_option("--port", r->port, "Board's serial port, or auto (default): the one board found");
   sub->add_option("--baud", r->baud, "Serial speed (default 115200)");
   sub->add_option("--profile", r->profile, "Machine profile (TOML)");

@@ -18,10 +18,11 @@ target_link_libraries(scanhost_capture
   PUBLIC scanhost_board scanhost_camera scanhost_config nlohmann_json::nlohmann_json spdlog::spdlog
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenSSL::Crypto)
 
-add_library(scanhost_scan_commands STATIC ../app/scan_command.cpp ../app/board_command.cpp)
+add_library(scanhost_scan_commands STATIC ../app/scan_command.cpp ../app/scan_sim.cpp
+  ../app/board_command.cpp)
 target_link_libraries(scanhost_scan_commands
   PUBLIC scanhost_capture scanhost_profile scanhost_serial CLI11::CLI11
-  PRIVATE scanhost_sfm_commands)
+  PRIVATE scanhost_sfm_commands scanhost_sim)
 target_compile_definitions(scanhost_scan_commands PRIVATE
-  SCANNER_DEFAULT_PROFILE="${MACHINE_PROFILE}")
+  SCANNER_DEFAULT_PROFILE="${MACHINE_PROFILE}" SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
 target_link_libraries(scanhost PRIVATE scanhost_scan_commands)

@@ -2,6 +2,7 @@
 
 #include "camera/folder_camera.h"
 #include "camera/gpio_shutter_camera.h"
+#include "camera/network_camera.h"
 #include "camera/opencv_camera.h"
 #include "camera/tethered_camera.h"
 
@@ -22,10 +23,9 @@ std::unique_ptr<camera::Camera> open_camera(const config::CameraConfig& c) {
         c.folder, options);
   }
   if (c.backend == "network") {
-    // The client of protocol/CAMERA.md (camera/network_camera.*) is not in this build yet.
-    throw camera::CameraError("the network camera (" + c.address +
-                              ") is not supported by this build yet; use --camera opencv, "
-                              "gphoto2, gpio or folder");
+    camera::NetworkCameraOptions options = camera::parse_camera_address(c.address);
+    options.reply_timeout_ms = static_cast<uint32_t>(c.timeout_ms);
+    return std::make_unique<camera::NetworkCamera>(options);
   }
   throw camera::CameraError("unknown camera backend \"" + c.backend + "\"");
 }
