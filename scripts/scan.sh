@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds scanhost and the firmware in build/, and runs it.
-# Until the capture and reconstruction issues land this is `scanhost selfcheck`, which reports
-# which parts of the scanner and which external tools are present.
+# The main job: installs what is missing, builds scanhost and the firmware in build/ (Release),
+# then scans 80 evenly spaced images and reconstructs the cleaned, coloured point cloud. With a
+# board plugged in (`scanhost ports` marks it) it scans the real turntable; otherwise the built-in
+# simulator (`--sim`: the firmware core on a virtual turntable, the virtual camera on the bunny).
+# Extra arguments go to `scanhost scan` (e.g. --camera opencv --camera-source 0).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -9,4 +11,11 @@ bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/tmp/scanner-configure.log 2>&1 \
   || { cat /tmp/scanner-configure.log; exit 1; }
 cmake --build build
-exec build/host/scanhost selfcheck "$@"
+build/host/scanhost selfcheck
+out="scans/scan-$(date +%Y%m%d-%H%M%S)"
+mkdir -p scans
+if build/host/scanhost ports | grep -q "likely board"; then
+  exec build/host/scanhost scan --images 80 --out "$out" "$@"
+fi
+echo "scan.sh: no board plugged in: scanning the built-in simulator"
+exec build/host/scanhost scan --sim --images 80 --out "$out" "$@"
