@@ -19,6 +19,12 @@ bool is_live_source(const std::string& source) {
 
 OpenCvCamera::OpenCvCamera(const std::string& source, OpenCvCameraOptions options)
     : source_(source), options_(options), capture_(std::make_unique<cv::VideoCapture>()) {
+  // A missing file is said plainly, before VideoCapture probes every backend for it (its
+  // libgphoto2 backend would scan the USB bus for a camera of that name).
+  const bool is_file = !is_live_source(source) && source.find('%') == std::string::npos;
+  if (is_file && !std::filesystem::exists(source)) {
+    throw CameraError("OpenCV camera source '" + source + "': no such file");
+  }
   const bool opened = is_device_index(source) ? capture_->open(std::stoi(source), cv::CAP_V4L2)
                                               : capture_->open(source);
   if (!opened || !capture_->isOpened()) throw CameraError("OpenCV cannot open camera source '" + source + "'");

@@ -68,6 +68,9 @@ int run_sim(SimFlags& flags, CLI::App& sub) {
     if (sub.count("--stall-at") > 0) flags.options.mechanical.stall_deg = flags.stall_deg;
     configure_camera(flags);
     Simulator simulator(flags.options);
+    // Before the lines that tell a parent the simulator is up: it may stop us right after them.
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     std::cout << "pty " << simulator.device() << "\n";
     if (!simulator.link().empty()) std::cout << "link " << simulator.link() << "\n";
     if (simulator.camera_port() != 0) {
@@ -76,8 +79,6 @@ int run_sim(SimFlags& flags, CLI::App& sub) {
     }
     std::cout << "mode " << (flags.options.firmware_elf.empty() ? "host-core" : "firmware " + flags.options.firmware_elf)
               << " speed " << flags.options.speedup << std::endl;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     simulator.start();
     while (interrupted == 0 && (flags.duration_s <= 0 || simulator.stats().time_s < flags.duration_s)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
