@@ -6,7 +6,7 @@ pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 
 find_package(tomlplusplus CONFIG REQUIRED)
 
-add_library(scanhost_util STATIC src/util/process.cpp)
+add_library(scanhost_util STATIC src/util/process.cpp src/util/text_file.cpp)
 target_include_directories(scanhost_util PUBLIC src)
 
 add_library(scanhost_profile STATIC src/profile/machine_profile.cpp)

@@ -15,7 +15,7 @@ add_library(scanhost_capture STATIC
   camera_factory.cpp port_choice.cpp progress.cpp scan_loop.cpp scan_writer.cpp shot_check.cpp turntable.cpp)
 target_include_directories(scanhost_capture PUBLIC ${SCANHOST_SRC} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(scanhost_capture
-  PUBLIC scanhost_board scanhost_camera scanhost_config nlohmann_json::nlohmann_json spdlog::spdlog
+  PUBLIC scanhost_board scanhost_camera scanhost_config scanhost_util nlohmann_json::nlohmann_json spdlog::spdlog
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenSSL::Crypto)
 
 add_library(scanhost_scan_commands STATIC ../app/scan_command.cpp ../app/scan_sim.cpp

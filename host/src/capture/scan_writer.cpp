@@ -1,5 +1,7 @@
 #include "capture/scan_writer.h"
 
+#include "util/text_file.h"
+
 #include <fcntl.h>
 #include <openssl/evp.h>
 #include <unistd.h>
@@ -53,13 +55,7 @@ void append_line(const fs::path& path, const std::string& line) {
   ::close(fd);
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using util::read_text;
 
 json manifest_json(const ScanManifest& m) {
   return json{{"format", 1},

@@ -1,5 +1,7 @@
 #include "scan/scan_folder.h"
 
+#include "util/text_file.h"
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -13,13 +15,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using util::read_text;
 
 std::optional<double> optional_number(const json& object, const char* key) {
   if (!object.contains(key) || object[key].is_null()) return std::nullopt;

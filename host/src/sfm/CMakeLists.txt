@@ -7,7 +7,7 @@ find_package(fmt CONFIG REQUIRED)
 
 add_library(scanhost_scan STATIC ../scan/scan_folder.cpp ../scan/angle_list.cpp)
 target_include_directories(scanhost_scan PUBLIC ${SCANHOST_SRC})
-target_link_libraries(scanhost_scan PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(scanhost_scan PUBLIC nlohmann_json::nlohmann_json scanhost_util)
 
 add_library(scanhost_sfm STATIC
   alignment.cpp colmap_database.cpp colmap_model.cpp
