@@ -7,6 +7,7 @@
 
 #include "cloud/clean.h"
 #include "cloud/dbscan.h"
+#include "cloud/grid.h"
 #include "cloud/outliers.h"
 #include "cloud/voxel.h"
 
@@ -169,6 +170,44 @@ TEST(Dbscan, BadInputsThrowClearly) {
   DbscanOptions fixed;
   fixed.eps = 0.1f;
   EXPECT_TRUE(dbscan(Points{}, fixed).labels.empty());
+}
+
+TEST(CellGrid, BlocksHoldEveryPointWithinOneCellAndTheMarginIsSafe) {
+  const Points points = blobs(3, 150, 300, 0.05f, 9);
+  const float side = 0.07f;
+  const CellGrid grid(points, side);
+  ASSERT_EQ(grid.size(), points.size());
+  std::vector<uint8_t> seen(points.size(), 0);
+  for (size_t c = 0; c < grid.cells(); ++c) {
+    const CellGrid::Block block = grid.block(c);
+    for (uint32_t p = grid.cell_begin(c); p != grid.cell_begin(c + 1); ++p) {
+      const Eigen::Vector3f q = grid.point(p);
+      EXPECT_EQ(q, points[grid.original(p)]);
+      seen[grid.original(p)] = 1;
+      std::vector<uint32_t> in_block;
+      grid.for_each_near(block, q, 1e9f, [&](uint32_t j, float) {
+        in_block.push_back(grid.original(j));
+        return true;
+      });
+      std::sort(in_block.begin(), in_block.end());
+      const float margin = grid.block_margin(c, q);
+      EXPECT_GE(margin, side * 0.99f);
+      for (uint32_t i = 0; i < points.size(); ++i) {
+        const float d = (points[i] - q).norm();
+        if (d < std::max(side, margin)) {
+          EXPECT_TRUE(std::binary_search(in_block.begin(), in_block.end(), i)) << p << " " << i;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), long(points.size()));
+  Points bad = points;
+  bad[3].y() = NAN;
+  EXPECT_THROW(CellGrid(bad, side), std::invalid_argument);
+  EXPECT_THROW(CellGrid(points, 0), std::invalid_argument);
+  DbscanOptions options;
+  options.eps = 0.05f;
+  EXPECT_THROW(dbscan(bad, options), std::invalid_argument);
 }
 
 // PCL's definition, written out naively: mean distance to the k nearest others.

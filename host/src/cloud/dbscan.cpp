@@ -1,7 +1,6 @@
 #include "cloud/dbscan.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cloud/grid.h"
 #include "cloud/neighbors.h"
 #include "cloud/voxel.h"
 
@@ -95,59 +95,67 @@ DbscanResult dbscan_weighted(const std::vector<Eigen::Vector3f>& points,
   result.clustered_points = points.size();
   result.labels.assign(points.size(), -1);
   if (points.empty()) return result;
-  const NeighborIndex index(points);
+  // Everything below works on the grid's sorted points (p, j); grid.original maps them back.
+  const CellGrid grid(points, eps);
   const size_t n = points.size();
+  const float r2 = eps * eps;
+  auto over_cells = [&](auto&& body) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells()),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t c = r.begin(); c != r.end(); ++c) {
+                          const CellGrid::Block block = grid.block(c);
+                          for (uint32_t p = grid.cell_begin(c); p != grid.cell_begin(c + 1); ++p) {
+                            body(block, p);
+                          }
+                        }
+                      });
+  };
+
+  // Core points: enough points (weight) within eps; the count stops once it is reached.
   std::vector<uint8_t> core(n, 0);
-  tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch;
-
-  // Core points: enough points (weight) within eps.
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const tbb::blocked_range<size_t>& r) {
-    std::vector<uint32_t>& near = scratch.local();
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      if (!weighted) {
-        core[i] = index.count_within(points[i], eps, min_points) >= min_points;
-        continue;
-      }
-      index.radius(points[i], eps, near);
-      size_t sum = 0;
-      for (uint32_t j : near) sum += weights[j];
-      core[i] = sum >= min_points;
-    }
+  over_cells([&](const CellGrid::Block& block, uint32_t p) {
+    size_t sum = 0;
+    grid.for_each_near(block, grid.point(p), r2, [&](uint32_t j, float) {
+      sum += weighted ? weights[grid.original(j)] : 1;
+      return sum < min_points;
+    });
+    core[p] = sum >= min_points;
   });
 
-  // Clusters: connected core points; border points: the cluster of the nearest core point.
+  // Clusters: connected core points; border points: the cluster of the nearest core point (ties:
+  // the lowest input index, as in the brute-force reference).
   ConcurrentUnionFind sets(n);
-  std::vector<uint32_t> nearest_core(n, std::numeric_limits<uint32_t>::max());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const tbb::blocked_range<size_t>& r) {
-    std::vector<uint32_t>& near = scratch.local();
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      index.radius(points[i], eps, near);
-      const uint32_t self = static_cast<uint32_t>(i);
-      if (core[i]) {
-        for (uint32_t j : near) {
-          if (core[j] && j < self) sets.unite(self, j);
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> nearest_core(n, kNone);
+  over_cells([&](const CellGrid::Block& block, uint32_t p) {
+    if (core[p]) {
+      uint32_t root = sets.find(p);
+      grid.for_each_near(block, grid.point(p), r2, [&](uint32_t j, float) {
+        if (core[j] && j < p && sets.find(j) != root) {
+          sets.unite(p, j);
+          root = sets.find(p);
         }
-        continue;
-      }
-      float best = std::numeric_limits<float>::max();
-      for (uint32_t j : near) {
-        if (!core[j]) continue;
-        const float d = (points[j] - points[i]).squaredNorm();
-        if (d < best || (d == best && j < nearest_core[i])) {
-          best = d;
-          nearest_core[i] = j;
-        }
-      }
+        return true;
+      });
+      return;
     }
+    float best = std::numeric_limits<float>::max();
+    uint32_t best_j = kNone;
+    grid.for_each_near(block, grid.point(p), r2, [&](uint32_t j, float d2) {
+      if (core[j] && (d2 < best || (d2 == best && grid.original(j) < grid.original(best_j)))) {
+        best = d2;
+        best_j = j;
+      }
+      return true;
+    });
+    nearest_core[p] = best_j;
   });
-  for (size_t i = 0; i < n; ++i) {
-    if (core[i]) {
-      result.labels[i] = static_cast<int32_t>(sets.find(static_cast<uint32_t>(i)));
-    }
+  for (uint32_t p = 0; p < n; ++p) {
+    if (core[p]) result.labels[grid.original(p)] = static_cast<int32_t>(sets.find(p));
   }
-  for (size_t i = 0; i < n; ++i) {
-    if (!core[i] && nearest_core[i] != std::numeric_limits<uint32_t>::max()) {
-      result.labels[i] = result.labels[nearest_core[i]];
+  for (uint32_t p = 0; p < n; ++p) {
+    if (!core[p] && nearest_core[p] != kNone) {
+      result.labels[grid.original(p)] = result.labels[grid.original(nearest_core[p])];
     }
   }
   result.clusters = canonical_labels(result.labels);
@@ -191,7 +199,8 @@ float auto_eps(const std::vector<Eigen::Vector3f>& points, size_t min_points, si
 DbscanResult dbscan(const std::vector<Eigen::Vector3f>& points, const DbscanOptions& options) {
   check_min_points(options.min_points);
   const float eps = options.eps > 0 ? options.eps : auto_eps(points, options.min_points);
-  if (points.size() <= options.max_points) return dbscan_weighted(points, {}, eps, options.min_points);
+  if (points.size() <= options.max_points)
+    return dbscan_weighted(points, {}, eps, options.min_points);
   const VoxelGrid grid = voxelize(points, eps / 2);
   DbscanResult coarse = dbscan_weighted(grid.centroids, grid.counts, eps, options.min_points);
   DbscanResult result;

@@ -1,7 +1,8 @@
 // DBSCAN (Ester et al. 1996) over a cloud's points, to keep the scanned object and drop the
 // background and floating specks. Exact for clouds up to `max_points`; larger clouds are clustered
 // on a voxel grid (each voxel weighted by its points) and the labels carried back to every point,
-// so memory stays bounded. Multi-threaded with TBB; neighbours from nanoflann.
+// so memory stays bounded. Multi-threaded with TBB; radius queries on a uniform grid of cell eps
+// (cloud/grid.h).
 #pragma once
 
 #include <Eigen/Core>
