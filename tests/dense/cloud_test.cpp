@@ -208,6 +208,8 @@ TEST(CellGrid, BlocksHoldEveryPointWithinOneCellAndTheMarginIsSafe) {
   DbscanOptions options;
   options.eps = 0.05f;
   EXPECT_THROW(dbscan(bad, options), std::invalid_argument);
+  EXPECT_THROW(statistical_outliers(bad, 10, 2), std::invalid_argument);
+  EXPECT_THROW(radius_outliers(bad, 0.05f, 3), std::invalid_argument);
 }
 
 // PCL's definition, written out naively: mean distance to the k nearest others.

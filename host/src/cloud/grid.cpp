@@ -94,4 +94,24 @@ float CellGrid::block_margin(size_t c, const Eigen::Vector3f& q) const {
   return std::max(0.0f, margin - 1e-5f * cell_);
 }
 
+void CellGrid::squared_distances_within(const Block& block, const Eigen::Vector3f& q, float r2,
+                                        std::vector<float>& out) const {
+  size_t total = out.size();
+  for (int r = 0; r < block.count; ++r) total += block.runs[r].second - block.runs[r].first;
+  size_t n = out.size();
+  out.resize(total);
+  float* dst = out.data();
+  const float *xs = x_.data(), *ys = y_.data(), *zs = z_.data();
+  const float qx = q.x(), qy = q.y(), qz = q.z();
+  for (int r = 0; r < block.count; ++r) {
+    for (uint32_t p = block.runs[r].first; p != block.runs[r].second; ++p) {
+      const float dx = xs[p] - qx, dy = ys[p] - qy, dz = zs[p] - qz;
+      const float d2 = dx * dx + dy * dy + dz * dz;
+      dst[n] = d2;
+      n += d2 < r2;
+    }
+  }
+  out.resize(n);
+}
+
 }  // namespace cloud

@@ -56,6 +56,11 @@ class CellGrid {
     return true;
   }
 
+  // Appends to `out` the squared distances from q of the points of `block` closer than sqrt(r2);
+  // branch-free, for the kNN's scan of whole blocks.
+  void squared_distances_within(const Block& block, const Eigen::Vector3f& q, float r2,
+                                std::vector<float>& out) const;
+
  private:
   float cell_;
   Eigen::Vector3f low_;

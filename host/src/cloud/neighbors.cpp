@@ -1,5 +1,7 @@
 #include "cloud/neighbors.h"
 
+#include <stdexcept>
+
 namespace cloud {
 namespace {
 
@@ -33,6 +35,9 @@ struct Counter {
 }  // namespace
 
 NeighborIndex::NeighborIndex(const std::vector<Eigen::Vector3f>& points) : adaptor_{&points} {
+  for (const Eigen::Vector3f& p : points) {
+    if (!p.allFinite()) throw std::invalid_argument("neighbour search: a point is not finite");
+  }
   tree_ = std::make_unique<Tree>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree_->buildIndex();
 }

@@ -14,7 +14,8 @@ namespace cloud {
 
 class NeighborIndex {
  public:
-  // Indexes `points`, which must outlive the index.
+  // Indexes `points`, which must outlive the index. Throws std::invalid_argument for a point that
+  // is not finite.
   explicit NeighborIndex(const std::vector<Eigen::Vector3f>& points);
   ~NeighborIndex();
 

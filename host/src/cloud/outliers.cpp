@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -16,62 +17,89 @@ namespace cloud {
 
 namespace {
 
-// Each point's mean distance to its k nearest neighbours (itself not counted). Most queries are
-// answered on a grid whose cell is the k-distance of the densest 40 % of a sample: the candidates
-// in the point's 3x3x3 block nearer than the block's nearest face are exact when there are k + 1
-// of them. The rest (sparse points) ask the k-d tree.
-std::vector<double> mean_knn_distances(const std::vector<Eigen::Vector3f>& points, size_t k) {
-  const NeighborIndex index(points);
-  const size_t step = std::max<size_t>(1, points.size() / 4096);
+// The distance to the k-th neighbour that a `share` of the points are within, estimated on every
+// s-th point: there the (k + 1) / s-th neighbour lies about as far, whatever the cloud's dimension.
+float k_distance_quantile(const std::vector<Eigen::Vector3f>& points, size_t k, double share) {
+  const size_t s = std::max<size_t>(1, (k + 1) / 3);
+  std::vector<Eigen::Vector3f> sub;
+  for (size_t i = 0; i < points.size(); i += s) sub.push_back(points[i]);
+  const size_t sub_k = std::min(sub.size(), std::max<size_t>(2, (k + 1 + s / 2) / s + 1));
+  const NeighborIndex index(sub);
+  const size_t step = std::max<size_t>(1, sub.size() / 4096);
   std::vector<float> sample;
   std::vector<uint32_t> idx;
   std::vector<float> d2;
-  for (size_t i = 0; i < points.size(); i += step) {
-    index.knn(points[i], k + 1, idx, d2);
+  for (size_t i = 0; i < sub.size(); i += step) {
+    index.knn(sub[i], sub_k, idx, d2);
     sample.push_back(std::sqrt(d2.back()));
   }
-  const auto at = sample.begin() + ptrdiff_t(sample.size() * 4 / 10);
+  const auto at = sample.begin() + ptrdiff_t(share * double(sample.size() - 1));
   std::nth_element(sample.begin(), at, sample.end());
+  return *at;
+}
+
+// Sets mean[i] for the points not yet `done` whose k + 1 nearest (themselves included) lie in
+// their block of `grid` nearer than the block's nearest face: then no point outside is nearer.
+void knn_on_grid(const CellGrid& grid, size_t k, std::vector<uint8_t>& done,
+                 std::vector<double>& mean) {
+  tbb::enumerable_thread_specific<std::vector<float>> buffers;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells()),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      std::vector<float>& near = buffers.local();
+                      for (size_t c = r.begin(); c != r.end(); ++c) {
+                        std::optional<CellGrid::Block> block;
+                        for (uint32_t p = grid.cell_begin(c); p != grid.cell_begin(c + 1); ++p) {
+                          const uint32_t i = grid.original(p);
+                          if (done[i]) continue;
+                          if (!block) block = grid.block(c);
+                          const Eigen::Vector3f q = grid.point(p);
+                          const float margin = grid.block_margin(c, q);
+                          near.clear();
+                          grid.squared_distances_within(*block, q, margin * margin, near);
+                          if (near.size() <= k) continue;
+                          std::nth_element(near.begin(), near.begin() + ptrdiff_t(k), near.end());
+                          // Nearest first, as a k-d tree hands them: the sums match PCL's to the
+                          // last bit.
+                          std::sort(near.begin(), near.begin() + ptrdiff_t(k + 1));
+                          double sum = 0;
+                          for (size_t j = 1; j <= k; ++j) sum += std::sqrt(double(near[j]));
+                          mean[i] = sum / double(k);
+                          done[i] = 1;
+                        }
+                      }
+                    });
+}
+
+// Each point's mean distance to its k nearest neighbours (itself not counted). Most queries are
+// answered on a grid whose cell suits the denser 40 % of the cloud (there a radius query costs far
+// less than a k-d tree's walk; measured best among 30-70 % and two-grid mixes); the rest, sparse
+// points, ask a k-d tree built on the grid-sorted points, so that its leaves are close in memory.
+std::vector<double> mean_knn_distances(const std::vector<Eigen::Vector3f>& points, size_t k) {
   Eigen::Vector3f low = points[0], high = points[0];
   for (const Eigen::Vector3f& p : points) {
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
-  // Positive, and at most 2^20 cells across.
-  const float cell = std::max({*at, (high - low).maxCoeff() / float(1 << 20), 1e-30f});
-  const CellGrid grid(points, cell);
-
   std::vector<double> mean(points.size());
-  tbb::enumerable_thread_specific<std::vector<float>> buffers;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells()),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      std::vector<float>& near = buffers.local();
-                      std::vector<uint32_t> tree_idx;
-                      std::vector<float> tree_d2;
-                      for (size_t c = r.begin(); c != r.end(); ++c) {
-                        const CellGrid::Block block = grid.block(c);
-                        for (uint32_t p = grid.cell_begin(c); p != grid.cell_begin(c + 1); ++p) {
-                          const Eigen::Vector3f q = grid.point(p);
-                          const float margin = grid.block_margin(c, q);
-                          near.clear();
-                          grid.for_each_near(block, q, margin * margin, [&](uint32_t, float d) {
-                            near.push_back(d);
-                            return true;
-                          });
-                          const float* nearest = near.data();
-                          if (near.size() > k) {
-                            std::nth_element(near.begin(), near.begin() + ptrdiff_t(k), near.end());
-                            std::sort(near.begin(), near.begin() + ptrdiff_t(k + 1));
-                          } else {
-                            index.knn(q, k + 1, tree_idx, tree_d2);
-                            nearest = tree_d2.data();
-                          }
-                          // Nearest first, as a k-d tree hands them: the sums match PCL's to the
-                          // last bit.
-                          double sum = 0;
-                          for (size_t j = 1; j <= k; ++j) sum += std::sqrt(double(nearest[j]));
-                          mean[grid.original(p)] = sum / double(k);
-                        }
+  std::vector<uint8_t> done(points.size(), 0);
+  // Positive, and at most 2^20 cells across.
+  const CellGrid grid(points, std::max({k_distance_quantile(points, k, 0.4),
+                                        (high - low).maxCoeff() / float(1 << 20), 1e-30f}));
+  knn_on_grid(grid, k, done, mean);
+  std::vector<Eigen::Vector3f> sorted(points.size());
+  for (uint32_t p = 0; p < sorted.size(); ++p) sorted[p] = grid.point(p);
+  const NeighborIndex index(sorted);
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(points.size())),
+                    [&](const tbb::blocked_range<uint32_t>& r) {
+                      std::vector<uint32_t> idx;
+                      std::vector<float> d2;
+                      for (uint32_t p = r.begin(); p != r.end(); ++p) {
+                        const uint32_t i = grid.original(p);
+                        if (done[i]) continue;
+                        index.knn(sorted[p], k + 1, idx, d2);
+                        double sum = 0;
+                        for (size_t j = 1; j <= k; ++j) sum += std::sqrt(double(d2[j]));
+                        mean[i] = sum / double(k);
                       }
                     });
   return mean;
