@@ -88,6 +88,10 @@ TEST(DenseStage, DISABLED_TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
     inside += (p.array() >= low.array()).all() && (p.array() <= high.array()).all();
   }
   EXPECT_GE(double(inside), 0.99 * double(cloud.size())) << inside << " of " << cloud.size();
+  // The plaster is light on a black backdrop: colours taken from the right pixels are light.
+  double grey = 0;
+  for (const cloud::Color& c : cloud.colors) grey += (c[0] + c[1] + c[2]) / 3.0;
+  EXPECT_GT(grey / double(cloud.size()), 60.0);
   ASSERT_EQ(result.clean.steps.size(), 2u);
   EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
   mvs::add_dense_metrics(result, ws / "metrics.json");

@@ -2,8 +2,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
+#include <map>
 
 #include "cloud/ply.h"
 #include "sfm/colmap_model.h"
@@ -44,6 +49,49 @@ bool undistort_masks(const DenseOptions& o, sfm::ColmapRunner& colmap,
   return true;
 }
 
+// image_undistorter --max_image_size shrinks the images but keeps the model's full-size cameras,
+// and stereo_fusion then takes each point's colour from the wrong pixel (the top-left corner of
+// the full-size frame: black). Rescales each camera and its observations to its image's size, as
+// COLMAP's Camera::Rescale does, so that every later stage sees one consistent size.
+void fit_cameras_to_images(const fs::path& dense, sfm::ColmapRunner& colmap) {
+  sfm::Model model = sfm::read_binary_model(dense / "sparse");
+  std::map<uint32_t, Eigen::Vector2d> scales;
+  for (auto& [id, image] : model.images) {
+    const fs::path path = dense / "images" / image.name;
+    const cv::Mat bitmap = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (bitmap.empty()) throw std::runtime_error(path.string() + ": missing or not an image");
+    const sfm::Camera& camera = model.cameras.at(image.camera_id);
+    const Eigen::Vector2d scale(double(bitmap.cols) / double(camera.width),
+                                double(bitmap.rows) / double(camera.height));
+    const auto [it, added] = scales.emplace(image.camera_id, scale);
+    if (!added && !it->second.isApprox(scale)) {
+      throw std::runtime_error("images of camera " + std::to_string(image.camera_id) +
+                               " were undistorted to different sizes");
+    }
+    for (sfm::Observation& o : image.observations) o.xy = o.xy.cwiseProduct(scale);
+  }
+  if (std::all_of(scales.begin(), scales.end(),
+                  [](const auto& s) { return s.second.isApprox(Eigen::Vector2d(1, 1)); })) {
+    return;
+  }
+  for (const auto& [id, scale] : scales) {
+    sfm::Camera& camera = model.cameras.at(id);
+    if (camera.model != sfm::CameraModel::kPinhole) {
+      throw std::runtime_error("undistorted camera " + std::to_string(id) + " is not PINHOLE");
+    }
+    camera.width = uint64_t(std::lround(double(camera.width) * scale.x()));
+    camera.height = uint64_t(std::lround(double(camera.height) * scale.y()));
+    camera.params = {camera.params[0] * scale.x(), camera.params[1] * scale.y(),
+                     camera.params[2] * scale.x(), camera.params[3] * scale.y()};
+  }
+  const fs::path text = dense / "sparse-fitted";
+  sfm::write_text_model(model, text);
+  colmap.run("dense_fit_cameras", "model_converter",
+             {"--input_path", text.string(), "--output_path", (dense / "sparse").string(),
+              "--output_type", "BIN"});
+  fs::remove_all(text);
+}
+
 }  // namespace
 
 int poisson_trim_for(size_t points) {
@@ -77,6 +125,7 @@ DenseResult run_dense(const DenseOptions& o, const Progress& progress) {
               "--output_path", dense.string(), "--output_type", "COLMAP", "--max_image_size",
               std::to_string(o.max_image_size)});
   undistort_masks(o, colmap, names);
+  fit_cameras_to_images(dense, colmap);
 
   DenseResult result;
   const bool cuda = o.colmap_cuda ? *o.colmap_cuda : colmap_has_cuda(o.colmap);
@@ -109,8 +158,8 @@ DenseResult run_dense(const DenseOptions& o, const Progress& progress) {
   own.push_back({"dense_cleanup", since(clean_start), {}});
   result.cloud = o.workspace / "cloud.ply";
   cloud::write_ply(cleaned, result.cloud);
-  if (progress) progress("cloud: " + std::to_string(cleaned.size()) + " points in " +
-                         result.cloud.string());
+  if (progress)
+    progress("cloud: " + std::to_string(cleaned.size()) + " points in " + result.cloud.string());
   if (o.mesh) {
     const int trim = o.mesh_trim ? *o.mesh_trim : poisson_trim_for(cleaned.size());
     const fs::path mesh = o.workspace / "mesh.ply";
