@@ -51,9 +51,14 @@ void write_true_model(const fs::path& par, const fs::path& workspace) {
   ASSERT_TRUE(run && run->exit_code == 0);
 }
 
-// DISABLED: at the 240 px this test can afford, 97.8 % of the cleaned cloud (546 points) lies in
-// the box, short of the 99 % (silhouette fattening of the 9x9 window, auto eps too wide
-// for so sparse a cloud). Run it with --gtest_also_run_disabled_tests.
+// DISABLED: 90.9 % of the cleaned cloud (5229 points) lies in the box at the 240 px this test can
+// afford, short of the 99 %. Where the rest comes from (projected into the views): the
+// dark grey support behind the temple's base, a real surface that the views agree on, joined to
+// the temple where they touch. No fusion bound separates it (min_num_pixels 3-4, max_depth_error
+// 0.005, max_reproj_error 1, max_normal_error 5: 88.9-92.3 %); DBSCAN with eps 0.006 instead of
+// the automatic 0.0093 gives 98.3 %, 0.004 splits the temple. It needs object masks, which this
+// data set lacks (the scanner makes them against its empty-platter photo). Run it with
+// --gtest_also_run_disabled_tests.
 TEST(DenseStage, DISABLED_TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
   const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
   if (!fs::exists(data / "templeSR_par.txt")) {
