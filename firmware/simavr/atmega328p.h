@@ -34,6 +34,7 @@ constexpr uint8_t kInputBits[] = {2, 4, 5, 6};  // Input order: encoder A, B, ho
 constexpr uint8_t kInputMask = (1 << 2) | (1 << 4) | (1 << 5) | (1 << 6);
 
 constexpr uint32_t kFlashBytes = 32768;
+constexpr uint32_t kEepromBytes = 1024;
 
 }  // namespace chip
 

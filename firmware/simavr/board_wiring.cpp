@@ -1,6 +1,7 @@
 // What the harness connects to the chip: the UART output, the L298N outputs (coils on PORTC,
 // ENA/ENB from the port latch or Timer2's compare outputs, the LED) and the driven inputs.
 #include <avr_adc.h>
+#include <avr_extint.h>
 #include <avr_ioport.h>
 #include <avr_timer.h>
 #include <avr_uart.h>
@@ -82,12 +83,21 @@ void SimulatedBoard::install_hooks() {
       },
       this);
 
+  // INT0 and INT1 sense a low level after every reset, until the firmware chooses any change.
+  // With strict level triggering libsimavr polls a low pin every cycle and goes on raising INT0
+  // after the mode changed: an encoder resting with A low at power-on (the pull-ups the firmware
+  // turns on before EICRA make simavr notify the pin) stalled the firmware in an interrupt storm
+  // before its @boot. This firmware never uses level mode; without the strict poll a low level
+  // interrupts once, on its falling edge.
+  avr_extint_set_strict_lvl_trig(avr_, 0, 0);
+  avr_extint_set_strict_lvl_trig(avr_, 1, 0);
+
   avr_ioport_external_t pull{};
   pull.name = 'D';
   pull.mask = kInputMask;
   pull.value = inputs_port_d_;
   avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('D'), &pull);
-  apply_inputs();
+  apply_inputs(kInputMask);
 }
 
 // When Timer2 lets go of OC2A or OC2B, the pin shows its port latch again.
@@ -122,24 +132,26 @@ uint8_t SimulatedBoard::coils() const {
 
 void SimulatedBoard::set_input(Input input, bool level) {
   const uint8_t bit = static_cast<uint8_t>(1u << kInputBits[static_cast<int>(input)]);
+  if (((inputs_port_d_ & bit) != 0) == level) return;
   inputs_port_d_ = static_cast<uint8_t>(level ? (inputs_port_d_ | bit) : (inputs_port_d_ & ~bit));
   avr_ioport_external_t pull{};
   pull.name = 'D';
   pull.mask = kInputMask;
   pull.value = inputs_port_d_;
   avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('D'), &pull);
-  apply_inputs();
+  apply_inputs(bit);
 }
 
 bool SimulatedBoard::input(Input input) const {
   return (inputs_port_d_ >> kInputBits[static_cast<int>(input)]) & 1;
 }
 
-// Drives each input pin's IRQ: sets the PIN bit and raises pin-change and INT0 interrupts.
-void SimulatedBoard::apply_inputs() {
+// Drives the IRQs of the input pins in `bits`: each sets its PIN bit and raises pin-change and
+// INT0 interrupts.
+void SimulatedBoard::apply_inputs(uint8_t bits) {
   for (uint8_t bit : kInputBits) {
-    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), bit),
-                  (inputs_port_d_ >> bit) & 1);
+    if ((bits & (1u << bit)) == 0) continue;
+    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), bit), (inputs_port_d_ >> bit) & 1);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "simulated_board.h"
 
+#include <avr_eeprom.h>
 #include <avr_ioport.h>
 #include <avr_uart.h>
 #include <sim_avr.h>
@@ -13,7 +14,9 @@
 #include <ctime>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "atmega328p.h"
 
@@ -212,6 +215,25 @@ void SimulatedBoard::reset() {
   avr_reset(avr_);
   external_reset_pending_ = false;
   avr_->data[kMcusr] |= kExtrf;
+}
+
+std::vector<uint8_t> SimulatedBoard::eeprom() const {
+  avr_eeprom_desc_t desc{};
+  desc.size = kEepromBytes;
+  avr_ioctl(avr_, AVR_IOCTL_EEPROM_GET, &desc);  // points desc.ee at the core's EEPROM
+  if (desc.ee == nullptr) throw std::runtime_error("libsimavr gave no EEPROM");
+  return std::vector<uint8_t>(desc.ee, desc.ee + kEepromBytes);
+}
+
+void SimulatedBoard::set_eeprom(const std::vector<uint8_t>& bytes) {
+  if (bytes.empty() || bytes.size() > kEepromBytes) {
+    throw std::invalid_argument("an EEPROM image has 1 to " + std::to_string(kEepromBytes) + " bytes");
+  }
+  std::vector<uint8_t> copy = bytes;
+  avr_eeprom_desc_t desc{};
+  desc.ee = copy.data();
+  desc.size = static_cast<uint32_t>(copy.size());
+  avr_ioctl(avr_, AVR_IOCTL_EEPROM_SET, &desc);
 }
 
 void SimulatedBoard::hang() {

@@ -114,6 +114,11 @@ class SimulatedBoard {
   // Voltage on an ADC channel (A0 is the speed potentiometer), 0..5000 mV.
   void set_adc_millivolts(uint8_t channel, uint32_t millivolts);
 
+  // The EEPROM's bytes (kept across resets, as on the chip); set_eeprom replaces them from the
+  // first byte on, as a programmer would. Throws std::invalid_argument when they do not fit.
+  std::vector<uint8_t> eeprom() const;
+  void set_eeprom(const std::vector<uint8_t>& bytes);
+
   // Pulses the RESET pin.
   void reset();
   uint32_t reset_count() const { return reset_count_; }
@@ -130,7 +135,7 @@ class SimulatedBoard {
   void follow_timer2_outputs();
   void set_output(Output pin, bool level);
   void set_coils(uint8_t coils);
-  void apply_inputs();
+  void apply_inputs(uint8_t bits);
   void install_hooks();
 
   avr_t* avr_ = nullptr;

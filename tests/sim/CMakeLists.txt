@@ -9,16 +9,25 @@ target_link_libraries(sim_simulator_tests PRIVATE scanhost_sim scanhost_board GT
 target_compile_definitions(sim_simulator_tests PRIVATE MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
 gtest_discover_tests(sim_simulator_tests PROPERTIES TIMEOUT 60)
 
-# `scanhost sim` as a child process, and the real-binary mode (skips without turntable.elf).
+# The real-binary mode in process (skips without turntable.elf and libsimavr).
 set(sim_elf "")
 if(SCANNER_HAVE_FIRMWARE AND SCANNER_HAVE_SIMAVR)
   set(sim_elf ${FIRMWARE_ELF})
 endif()
+add_executable(sim_real_binary_tests real_binary_test.cpp)
+target_link_libraries(sim_real_binary_tests PRIVATE scanhost_sim scanhost_board GTest::gtest_main)
+target_compile_definitions(sim_real_binary_tests PRIVATE
+  FIRMWARE_ELF_PATH="${sim_elf}" MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
+if(sim_elf)
+  add_dependencies(sim_real_binary_tests firmware-avr)
+endif()
+gtest_discover_tests(sim_real_binary_tests PROPERTIES TIMEOUT 60)
+
+# `scanhost sim` as a child process.
 add_executable(sim_command_tests sim_command_test.cpp)
 target_link_libraries(sim_command_tests PRIVATE scanhost_sim scanhost_board GTest::gtest_main)
 target_compile_definitions(sim_command_tests PRIVATE
-  SCANHOST_PATH="$<TARGET_FILE:scanhost>" FIRMWARE_ELF_PATH="${sim_elf}"
-  MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
+  SCANHOST_PATH="$<TARGET_FILE:scanhost>" MACHINE_PROFILE_PATH="${MACHINE_PROFILE}")
 add_dependencies(sim_command_tests scanhost)
 gtest_discover_tests(sim_command_tests PROPERTIES TIMEOUT 60)
 

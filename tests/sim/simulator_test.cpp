@@ -205,4 +205,123 @@ TEST(Simulator, StallAtAnAngleHoldsThePlatter) {
   EXPECT_GT(s.lost_steps, 0);
 }
 
+// The e-stop button, pressed through the API mid-move: the firmware stops at once, reports
+// alarm 1 and refuses CLEAR until the button is released.
+TEST(Simulator, EstopStopsTheMoveAndIsReported) {
+  sim::Simulator simulator(base_options());
+  simulator.start();
+  Host host(simulator.device());
+  host.client.wait_for_boot(5000);
+  host.client.command("MOVE deg=180");
+  std::this_thread::sleep_for(300ms);
+  simulator.set_estop(true);
+  const board::BoardLine alarm = host.client.wait_event("@alarm", std::nullopt, 5000);
+  EXPECT_EQ(alarm.get_int("code"), 1) << alarm.raw;
+  std::this_thread::sleep_for(200ms);
+  const sim::SimStats stopped = simulator.stats();
+  EXPECT_TRUE(stopped.estop);
+  EXPECT_GT(stopped.platter_deg, 1.0);
+  EXPECT_LT(stopped.platter_deg, 170.0) << "the move was cut short";
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(simulator.stats().commanded_steps, stopped.commanded_steps) << "no step after the alarm";
+  EXPECT_NEAR(simulator.stats().platter_deg, stopped.platter_deg, 0.5) << "the free platter coasts little";
+  try {
+    host.client.command("CLEAR");
+    ADD_FAILURE() << "CLEAR accepted while the e-stop is pressed";
+  } catch (const board::BoardError& e) {
+    EXPECT_EQ(e.code(), 11) << e.what();
+  }
+  simulator.set_estop(false);
+  std::this_thread::sleep_for(200ms);  // the firmware's 20 ms debounce, at speed 4
+  EXPECT_EQ(host.client.command("CLEAR").word, "ok");
+}
+
+// The scheduled press (--estop-at): the alarm comes at its simulated time, the button is
+// released after estop_for_s and CLEAR is accepted again.
+TEST(Simulator, ScheduledEstopPressesAndReleasesTheButton) {
+  sim::SimOptions o = base_options();
+  o.estop_at_s = {1.0};
+  o.estop_for_s = 0.5;
+  sim::Simulator simulator(o);
+  simulator.start();
+  Host host(simulator.device());
+  host.client.wait_for_boot(5000);
+  const board::BoardLine alarm = host.client.wait_event("@alarm", std::nullopt, 5000);
+  EXPECT_EQ(alarm.get_int("code"), 1) << alarm.raw;
+  EXPECT_GE(simulator.stats().time_s, 1.0);
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (simulator.stats().estop && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
+  EXPECT_FALSE(simulator.stats().estop) << "released after 0.5 s";
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(host.client.command("CLEAR").word, "ok");
+}
+
+// --eeprom FILE: what SAVE wrote is there after a restart of the simulator.
+TEST(Simulator, EepromSettingsSurviveARestart) {
+  const std::filesystem::path file = temp_link("sim-eeprom") += ".bin";
+  std::filesystem::remove(file);
+  sim::SimOptions o = base_options();
+  o.eeprom_file = file.string();
+  {
+    sim::Simulator simulator(o);
+    simulator.start();
+    Host host(simulator.device());
+    host.client.wait_for_boot(5000);
+    EXPECT_NE(host.client.command("GET settle_ms").get("settle_ms"), "123");
+    host.client.command("SET settle_ms=123");
+    host.client.command("SAVE");
+  }
+  ASSERT_EQ(std::filesystem::file_size(file), 1024u);
+  {
+    sim::Simulator simulator(o);
+    simulator.start();
+    Host host(simulator.device());
+    const board::BoardLine boot = host.client.wait_for_boot(5000);
+    EXPECT_EQ(host.client.command("GET settle_ms").get("settle_ms"), "123") << "after " << boot.raw;
+  }
+  o.eeprom_file = (std::filesystem::temp_directory_path() / "no-such-dir" / "eeprom.bin").string();
+  EXPECT_THROW(sim::Simulator{o}, std::runtime_error) << "a path that cannot be written";
+  std::filesystem::remove(file);
+}
+
+// Opening the pty resets the chip as DTR resets a UNO: every client gets its own @boot; without
+// reset_on_open the clients find the board running (its power-on banner went to nobody).
+TEST(Simulator, EachClientThatOpensThePortGetsABootBanner) {
+  for (bool reset_on_open : {true, false}) {
+    SCOPED_TRACE(reset_on_open ? "reset on open" : "no reset on open");
+    sim::SimOptions o = base_options();
+    o.reset_on_open = reset_on_open;
+    sim::Simulator simulator(o);
+    simulator.start();
+    std::this_thread::sleep_for(100ms);  // the power-on banner goes out to nobody
+    for (int client = 0; client < 2; ++client) {
+      {
+        Host host(simulator.device());
+        if (reset_on_open) {
+          EXPECT_EQ(host.client.wait_for_boot(5000).word, "@boot") << "client " << client;
+        } else {
+          EXPECT_THROW(host.client.wait_for_boot(1000), board::ProtocolError) << "client " << client;
+        }
+        EXPECT_EQ(host.client.command("INFO").get("proto"), "1");
+      }
+      std::this_thread::sleep_for(50ms);  // a close and an open within one look count as one
+    }
+    EXPECT_EQ(simulator.stats().connections, 2u);
+    EXPECT_EQ(simulator.stats().resets, 0u) << "connections are not counted as fault resets";
+  }
+}
+
+// stop() right after start(), before the loop's thread has begun, still ends it (it once ran
+// on, and scanhost sim hung in join() on a SIGTERM right after start-up).
+TEST(Simulator, StopRightAfterStartEndsTheLoop) {
+  for (int i = 0; i < 50; ++i) {
+    sim::Simulator simulator(base_options());
+    simulator.start();
+    simulator.stop();
+    const double t = simulator.stats().time_s;
+    std::this_thread::sleep_for(2ms);
+    ASSERT_EQ(simulator.stats().time_s, t) << "the loop still runs after stop(), round " << i;
+  }
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "firmware.h"
 #include "hal.h"
@@ -69,6 +70,12 @@ class HostCoreChip : public Chip {
   }
   void reset() override { boot(false); }
   void set_pot(uint16_t value) override { pot_ = value > 1023 ? 1023 : value; }
+  void set_estop(bool pressed) override { estop_ = pressed; }
+  std::vector<uint8_t> eeprom() const override { return {eeprom_.begin(), eeprom_.end()}; }
+  void load_eeprom(const std::vector<uint8_t>& bytes) override {
+    if (bytes.size() != eeprom_.size()) throw std::invalid_argument("an EEPROM image must have 1024 bytes");
+    std::copy(bytes.begin(), bytes.end(), eeprom_.begin());
+  }
   uint32_t resets() const override { return resets_; }
 
   // The hal.h calls, on the chip's state.
@@ -90,9 +97,10 @@ class HostCoreChip : public Chip {
     ++timer_generation_;
   }
   bool home() const { return platter_.home_active(); }
+  bool estop() const { return estop_; }
   int32_t encoder() const { return platter_.encoder_count(); }
   uint16_t pot() const { return pot_; }
-  uint8_t* eeprom(uint16_t address, uint16_t length) {
+  uint8_t* eeprom_at(uint16_t address, uint16_t length) {
     if (uint32_t{address} + length > eeprom_.size()) throw std::out_of_range("EEPROM address out of range");
     return eeprom_.data() + address;
   }
@@ -137,8 +145,9 @@ class HostCoreChip : public Chip {
   uint64_t timer_generation_ = 0;
   uint64_t rx_free_at_ = 0, tx_free_at_ = 0;
   std::deque<TimedByte> rx_;
-  std::array<uint8_t, 1024> eeprom_{};
+  std::array<uint8_t, kEepromBytes> eeprom_{};
   uint16_t pot_ = 512;
+  bool estop_ = false;
   bool booted_ = false, watchdog_on_ = false, was_watchdog_ = false;
   uint64_t last_kick_ = 0;
   uint32_t resets_ = 0;
@@ -166,14 +175,14 @@ void set_enable_duty(uint8_t ena, uint8_t enb) { sim::chip().set_duty(ena, enb);
 void step_timer_start(uint32_t cycles) { sim::chip().timer_start(cycles); }
 void step_timer_stop() { sim::chip().timer_stop(); }
 bool home_active() { return sim::chip().home(); }
-bool estop_active() { return false; }
+bool estop_active() { return sim::chip().estop(); }
 int32_t encoder_count() { return sim::chip().encoder(); }
 uint16_t read_pot() { return sim::chip().pot(); }
 void eeprom_read(uint16_t address, void* data, uint16_t length) {
-  std::memcpy(data, sim::chip().eeprom(address, length), length);
+  std::memcpy(data, sim::chip().eeprom_at(address, length), length);
 }
 void eeprom_write(uint16_t address, const void* data, uint16_t length) {
-  std::memcpy(sim::chip().eeprom(address, length), data, length);
+  std::memcpy(sim::chip().eeprom_at(address, length), data, length);
 }
 void watchdog_kick() { sim::chip().kick(); }
 bool reset_was_watchdog() { return sim::chip().was_watchdog(); }

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "sim/simulator_chip.h"
@@ -29,11 +33,13 @@ Simulator::Simulator(const SimOptions& options)
   options_.mechanical.seed = options.seed * 2 + 3;
   std::sort(options_.unplug_at_s.begin(), options_.unplug_at_s.end());
   std::sort(options_.reset_at_s.begin(), options_.reset_at_s.end());
+  std::sort(options_.estop_at_s.begin(), options_.estop_at_s.end());
   platter_ = std::make_unique<Platter>(options_.profile, options_.platter, options_.mechanical);
   pty_ = std::make_unique<PtyMaster>(options_.link);
   chip_ = options_.firmware_elf.empty() ? make_host_core_chip(*platter_)
                                         : make_avr_chip(options_.firmware_elf, *platter_);
   chip_->set_pot(options_.pot);
+  load_eeprom();
   history_.record(0, platter_->platter_deg());
   if (options_.camera.enabled) {
     const SimCameraOptions& c = options_.camera;
@@ -55,23 +61,37 @@ Simulator::~Simulator() {
 void Simulator::start() {
   if (thread_.joinable()) return;
   running_ = true;
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] { loop(nullptr); });
 }
 
 void Simulator::stop() {
   running_ = false;
   if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
+  std::lock_guard<std::mutex> lock(mutex_);
+  save_eeprom_locked();
+}
+
+void Simulator::run(const std::atomic<bool>* keep_running) {
+  running_ = true;
+  loop(keep_running);
 }
 
 // Wall-locked loop: runs slices while simulated time is behind wall time × speed-up, and waits
-// for the client's bytes (or the next slice) when it is ahead.
-void Simulator::run(const std::atomic<bool>* keep_running) {
-  running_ = true;
+// for the client's bytes (or the next slice) when it is ahead. It never sets running_ itself: a
+// stop() that comes before the thread has begun must end it (a SIGTERM right after start-up
+// once made scanhost sim's thread run on, and its exit hang in join()).
+void Simulator::loop(const std::atomic<bool>* keep_running) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point wall_start = Clock::now();
   const uint64_t cycle_start = cycle_;
   auto go_on = [&] { return running_ && (keep_running == nullptr || *keep_running); };
+  Clock::time_point next_save = wall_start;
   while (go_on()) {
+    if (Clock::now() >= next_save) {
+      next_save = Clock::now() + std::chrono::milliseconds(200);
+      std::lock_guard<std::mutex> lock(mutex_);
+      save_eeprom_locked();
+    }
     const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     const uint64_t due = cycle_start + static_cast<uint64_t>(wall_s * options_.speedup * kCpuHz);
     if (cycle_ >= due) {
@@ -85,8 +105,16 @@ void Simulator::run(const std::atomic<bool>* keep_running) {
   }
 }
 
-// One slice: the client's bytes in, faults due, the chip and platter to `end`, bytes out.
+// One slice: a new client resets the chip (DTR), the client's bytes in, faults due, the chip
+// and platter to `end`, bytes out.
 void Simulator::slice(uint64_t end) {
+  if (pty_->poll_client()) {
+    ++connections_;
+    if (options_.reset_on_open) {
+      ++uncounted_resets_;
+      chip_->reset();
+    }
+  }
   std::string in;
   for (char c : pty_->read_available()) to_board_.pass(static_cast<uint8_t>(c), in);
   for (char c : in) chip_->receive(static_cast<uint8_t>(c));
@@ -106,6 +134,17 @@ void Simulator::scheduled_faults(double t) {
     ++next_unplug_;
     unplug_locked(options_.unplug_for_s);
   }
+  if (estop_release_at_s_ >= 0 && t >= estop_release_at_s_) {
+    estop_release_at_s_ = -1;
+    estop_ = false;
+    chip_->set_estop(false);
+  }
+  while (next_estop_ < options_.estop_at_s.size() && t >= options_.estop_at_s[next_estop_]) {
+    ++next_estop_;
+    estop_ = true;
+    chip_->set_estop(true);
+    estop_release_at_s_ = options_.estop_for_s < 0 ? -1 : t + options_.estop_for_s;
+  }
   while (next_reset_ < options_.reset_at_s.size() && t >= options_.reset_at_s[next_reset_]) {
     ++next_reset_;
     chip_->reset();
@@ -124,12 +163,17 @@ void Simulator::unplug_locked(double seconds) {
   replug_at_s_ = seconds_of(cycle_) + seconds;
 }
 
-// Hands the chip's bytes whose time has come to the client, through the faulty wire.
+// Hands the chip's bytes whose time has come to the client, through the faulty wire; with no
+// client they go nowhere.
 void Simulator::pump_output(uint64_t end) {
   std::deque<TimedByte>& tx = chip_->transmitted();
   std::string out;
   while (!tx.empty() && tx.front().cycle <= end) {
-    from_board_.pass(tx.front().byte, out);
+    if (pty_->has_client()) {
+      from_board_.pass(tx.front().byte, out);
+    } else {
+      ++unread_lost_;
+    }
     tx.pop_front();
   }
   if (!out.empty()) unread_lost_ += pty_->write(out);
@@ -151,7 +195,9 @@ SimStats Simulator::stats() const {
   s.stalled = platter_->stalled();
   s.home = platter_->home_active();
   s.encoder = platter_->encoder_count();
-  s.resets = chip_->resets();
+  s.resets = chip_->resets() - uncounted_resets_;
+  s.connections = connections_;
+  s.estop = estop_;
   s.unplugs = unplugs_;
   s.plugged = pty_->plugged();
   s.device = pty_->device();
@@ -180,6 +226,59 @@ void Simulator::reset_chip() {
 void Simulator::set_pot(uint16_t value) {
   std::lock_guard<std::mutex> lock(mutex_);
   chip_->set_pot(value);
+}
+
+void Simulator::set_estop(bool pressed) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  estop_ = pressed;
+  estop_release_at_s_ = -1;
+  chip_->set_estop(pressed);
+}
+
+// The image from the file, then a reset so that the firmware starts on it; a new file is
+// written at once, so that a path that cannot be written fails here and not at exit.
+void Simulator::load_eeprom() {
+  saved_eeprom_ = chip_->eeprom();
+  const std::string& path = options_.eeprom_file;
+  if (path.empty()) return;
+  if (!std::filesystem::exists(path)) {
+    saved_eeprom_.clear();
+    save_eeprom_locked();
+    if (saved_eeprom_.empty()) throw std::runtime_error("cannot write the EEPROM image " + path);
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw std::runtime_error("cannot read the EEPROM image " + path);
+  if (bytes.size() != kEepromBytes) {
+    throw std::runtime_error("the EEPROM image " + path + " has " + std::to_string(bytes.size()) +
+                             " bytes, not " + std::to_string(kEepromBytes));
+  }
+  chip_->load_eeprom(bytes);
+  ++uncounted_resets_;
+  chip_->reset();
+  saved_eeprom_ = bytes;
+}
+
+// Writes the image when it changed since the last write: a new file renamed over the old one,
+// so that a crash never leaves half an image.
+void Simulator::save_eeprom_locked() {
+  if (options_.eeprom_file.empty()) return;
+  std::vector<uint8_t> now = chip_->eeprom();
+  if (now == saved_eeprom_) return;
+  const std::string temp = options_.eeprom_file + ".new";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(now.data()), static_cast<std::streamsize>(now.size()));
+    out.close();
+    if (out && std::rename(temp.c_str(), options_.eeprom_file.c_str()) == 0) {
+      saved_eeprom_ = std::move(now);
+      return;
+    }
+  }
+  std::remove(temp.c_str());
+  if (!eeprom_error_shown_) std::fprintf(stderr, "scanhost sim: cannot write the EEPROM image %s\n", options_.eeprom_file.c_str());
+  eeprom_error_shown_ = true;
 }
 
 }  // namespace sim

@@ -48,6 +48,12 @@ struct SimOptions {
   std::vector<double> reset_at_s;   // simulated times of chip resets
   int64_t reset_after_steps = -1;   // one reset once the motor has made this many net steps
   uint16_t pot = 512;               // potentiometer on A0, 0..1023
+  std::vector<double> estop_at_s;   // simulated times the e-stop button is pressed...
+  double estop_for_s = 1;           // ...and how long each press lasts (negative: for good)
+  // The EEPROM's image (1024 bytes): loaded at start when the file exists, written when the
+  // firmware changes it and at stop. "" keeps it in memory only (erased, all 0xFF, at start).
+  std::string eeprom_file;
+  bool reset_on_open = true;  // a client opening the pty resets the chip, as DTR does on a UNO
   SimCameraOptions camera;
 };
 
@@ -60,7 +66,9 @@ struct SimStats {
   bool stalled = false;
   bool home = false;
   int32_t encoder = 0;
-  uint32_t resets = 0;  // chip resets of any cause
+  uint32_t resets = 0;       // chip resets of any cause but a client's connection
+  uint32_t connections = 0;  // clients that opened the pty (each one reset the chip)
+  bool estop = false;        // the e-stop button is pressed
   uint32_t unplugs = 0;
   bool plugged = true;
   std::string device;
@@ -98,12 +106,16 @@ class Simulator {
   void unplug_for(double seconds);
   void reset_chip();
   void set_pot(uint16_t value);
+  void set_estop(bool pressed);
 
  private:
+  void loop(const std::atomic<bool>* keep_running);
   void slice(uint64_t end);
   void scheduled_faults(double t);
   void unplug_locked(double seconds);
   void pump_output(uint64_t end);
+  void load_eeprom();
+  void save_eeprom_locked();
 
   SimOptions options_;
   std::unique_ptr<Platter> platter_;
@@ -120,6 +132,13 @@ class Simulator {
   double replug_at_s_ = -1;
   bool step_reset_done_ = false;
   uint32_t unplugs_ = 0;
+  size_t next_estop_ = 0;
+  double estop_release_at_s_ = -1;
+  bool estop_ = false;
+  uint32_t connections_ = 0;
+  uint32_t uncounted_resets_ = 0;  // the EEPROM load's and the connections'
+  std::vector<uint8_t> saved_eeprom_;
+  bool eeprom_error_shown_ = false;
   uint64_t unread_lost_ = 0;
   // Last, so that they stop before the clock they read goes away.
   std::unique_ptr<VirtualCamera> camera_;

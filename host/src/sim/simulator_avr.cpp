@@ -41,6 +41,9 @@ class AvrChip : public Chip {
   void set_pot(uint16_t value) override {
     board_.set_adc_millivolts(0, static_cast<uint32_t>(value > 1023 ? 1023 : value) * 5000 / 1023);
   }
+  void set_estop(bool pressed) override { board_.set_input(avrsim::Input::kEstop, !pressed); }
+  std::vector<uint8_t> eeprom() const override { return board_.eeprom(); }
+  void load_eeprom(const std::vector<uint8_t>& bytes) override { board_.set_eeprom(bytes); }
   uint32_t resets() const override { return board_.reset_count(); }
 
  private:

@@ -7,10 +7,13 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/platter.h"
 
 namespace sim {
+
+constexpr size_t kEepromBytes = 1024;  // the ATmega328P's
 
 // Cycles one byte takes on the wire at 115200 baud, 8N1 (ten bits).
 constexpr uint64_t kByteCycles = kCpuHz * 10ull / 115200;
@@ -31,6 +34,11 @@ class Chip {
   virtual void reset() = 0;
   // The potentiometer on A0, 0..1023.
   virtual void set_pot(uint16_t value) = 0;
+  // The e-stop button (D6, active low): true while it is pressed.
+  virtual void set_estop(bool pressed) = 0;
+  // The EEPROM's kEepromBytes bytes; loading replaces them all, as a programmer would.
+  virtual std::vector<uint8_t> eeprom() const = 0;
+  virtual void load_eeprom(const std::vector<uint8_t>& bytes) = 0;
   // Resets so far, of any cause (power-on not counted).
   virtual uint32_t resets() const = 0;
   // Bytes the chip has sent; the simulator takes them once their cycle has come.

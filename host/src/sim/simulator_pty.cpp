@@ -57,17 +57,21 @@ void PtyMaster::plug() {
     fail("setting up the pseudo-terminal");
   }
   device_ = name;
-  slave_ = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (slave_ < 0) fail("opening " + device_);
-  make_raw(slave_);
+  // Opened once to make it raw (the setting stays with the pty) and closed again: from then on
+  // the master sees a hang-up whenever no client has the device open.
+  const int slave = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
+  if (slave < 0) fail("opening " + device_);
+  make_raw(slave);
+  ::close(slave);
+  client_ = false;
   update_link();
 }
 
 void PtyMaster::unplug() {
   if (master_ < 0) return;
-  ::close(slave_);
   ::close(master_);
-  slave_ = master_ = -1;
+  master_ = -1;
+  client_ = false;
   device_.clear();
   if (!link_.empty()) ::unlink(link_.c_str());
 }
@@ -81,18 +85,29 @@ void PtyMaster::update_link() {
   if (::rename(temp.c_str(), link_.c_str()) != 0) fail("moving the link to " + link_);
 }
 
-bool PtyMaster::wait_readable(int timeout_ms) {
-  if (master_ < 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
-    return false;
-  }
+bool PtyMaster::poll_client() {
+  if (master_ < 0) return false;
   pollfd pfd{master_, POLLIN, 0};
-  return ::poll(&pfd, 1, timeout_ms) > 0 && (pfd.revents & POLLIN);
+  const bool open_now = ::poll(&pfd, 1, 0) >= 0 && (pfd.revents & POLLHUP) == 0;
+  const bool connected = open_now && !client_;
+  client_ = open_now;
+  return connected;
+}
+
+bool PtyMaster::wait_readable(int timeout_ms) {
+  if (master_ >= 0 && client_) {
+    pollfd pfd{master_, POLLIN, 0};
+    if (::poll(&pfd, 1, timeout_ms) <= 0) return false;
+    if ((pfd.revents & POLLIN) != 0) return true;
+    client_ = false;  // a hang-up: the client closed the device; the next open is a connection
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
+  return false;
 }
 
 std::string PtyMaster::read_available() {
   std::string bytes;
-  if (master_ < 0) return bytes;
+  if (master_ < 0 || !client_) return bytes;  // a new client's bytes wait for its connection
   char buffer[4096];
   for (;;) {
     const ssize_t n = ::read(master_, buffer, sizeof buffer);
@@ -107,7 +122,7 @@ std::string PtyMaster::read_available() {
 }
 
 size_t PtyMaster::write(const std::string& bytes) {
-  if (master_ < 0) return bytes.size();
+  if (master_ < 0 || !client_) return bytes.size();
   size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(master_, bytes.data() + done, bytes.size() - done);
