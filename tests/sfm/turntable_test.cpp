@@ -4,10 +4,12 @@
 
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "scan/angle_list.h"
 #include "scan/scan_folder.h"
 #include "sfm/alignment.h"
+#include "sfm/commands.h"
 #include "sfm/pairs.h"
 #include "sfm/ring_fit.h"
 #include "sfm/turntable_calibration.h"
@@ -214,6 +216,21 @@ TEST(TurntableCalibration, UpsideDownShotsKeepTheirOwnOrientation) {
   const sfm::PoseErrors errors = sfm::compare_poses(posed, poses);
   EXPECT_LT(errors.max_position_error, 1e-9);
   EXPECT_LT(errors.max_rotation_error_deg, 1e-6);
+}
+
+// The calibration lives beside the machine profile; calibrate refuses a profile that is not there.
+TEST(TurntableCalibration, IsStoredBesideTheMachineProfile) {
+  EXPECT_EQ(sfm::calibration_path_for_profile("/etc/scanner/turntable.toml"),
+            std::filesystem::path("/etc/scanner/turntable.calibration.json"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(sfm::default_profile()));
+  sfm::CalibrateCommand command;
+  command.input = std::filesystem::temp_directory_path();
+  command.profile = "/nonexistent/machine.toml";
+  std::ostringstream out, err;
+  EXPECT_EQ(sfm::run_calibrate(command, out, err), 1);
+  EXPECT_NE(err.str().find("machine profile /nonexistent/machine.toml not found"),
+            std::string::npos)
+      << err.str();
 }
 
 }  // namespace

@@ -27,3 +27,4 @@ target_link_libraries(scanhost_sfm_commands PUBLIC scanhost_sfm scanhost_report 
   PRIVATE fmt::fmt)
 target_link_libraries(scanhost PRIVATE scanhost_sfm_commands)
 
+target_compile_definitions(scanhost_sfm_commands PRIVATE SCANNER_DEFAULT_PROFILE="${MACHINE_PROFILE}")

@@ -19,6 +19,7 @@ std::optional<std::filesystem::path> optional_path(const std::string& text) {
 // Text options for the paths; CLI11 fills them before the callback turns them into paths.
 struct PathOptions {
   std::string out, angles, ground_truth, calibration;
+  std::string profile = default_profile().string();
 };
 
 }  // namespace
@@ -41,8 +42,9 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
                   "Reference poses (Middlebury *_par.txt) to compare with")
       ->check(CLI::ExistingFile);
   sub->add_option("--calibration", paths->calibration,
-                  "Turntable calibration (default "
-                  "~/.config/scanhost/turntable-calibration.json when present)");
+                  "Turntable calibration (default <profile>.calibration.json when present)");
+  sub->add_option("--profile", paths->profile,
+                  "Machine profile whose calibration is used (default " + paths->profile + ")");
   sub->add_flag("--uncalibrated", command->uncalibrated, "Ignore any turntable calibration");
   sub->add_flag("!--no-masks", command->masks,
                 "Extract features everywhere, not only on the object");
@@ -66,6 +68,7 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
     command->angles = optional_path(paths->angles);
     command->ground_truth = optional_path(paths->ground_truth);
     command->calibration = optional_path(paths->calibration);
+    command->profile = paths->profile;
     *exit_code = run_reconstruct(*command, std::cout, std::cerr);
   });
 }
@@ -85,12 +88,15 @@ void add_calibrate_command(CLI::App& app, int* exit_code) {
                   "Fit from these reference poses (Middlebury *_par.txt) instead")
       ->check(CLI::ExistingFile);
   sub->add_option("--calibration", paths->calibration,
-                  "Where to store it (default ~/.config/scanhost/turntable-calibration.json)");
+                  "Where to store it (default <profile>.calibration.json, beside the profile)");
+  sub->add_option("--profile", paths->profile,
+                  "Machine profile it belongs to (default " + paths->profile + ")");
   sub->callback([command, paths, exit_code] {
     command->out = optional_path(paths->out);
     command->angles = optional_path(paths->angles);
     command->ground_truth = optional_path(paths->ground_truth);
     command->calibration = optional_path(paths->calibration);
+    command->profile = paths->profile;
     *exit_code = run_calibrate(*command, std::cout, std::cerr);
   });
 }

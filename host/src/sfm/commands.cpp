@@ -154,6 +154,8 @@ TurntableCalibration calibration_from_model(const scan::ScanInput& input, const 
 
 }  // namespace
 
+fs::path default_profile() { return SCANNER_DEFAULT_PROFILE; }
+
 fs::path workspace_for(const fs::path& input, bool is_scan_folder,
                        const std::optional<fs::path>& out) {
   if (!out) {
@@ -180,7 +182,8 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
   options.colmap = command.colmap;
   options.progress = [&out](const std::string& line) { out << line << std::endl; };
   if (!command.uncalibrated) {
-    const fs::path path = command.calibration ? *command.calibration : default_calibration_path();
+    const fs::path path =
+        command.calibration ? *command.calibration : calibration_path_for_profile(command.profile);
     if (command.calibration || fs::exists(path)) {
       if (!input.has_angles() && !command.calibration) {
         out << "turntable calibration " << path.string()
@@ -242,6 +245,10 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
 
 int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostream& err) {
   try {
+    if (!command.calibration && !fs::is_regular_file(command.profile)) {
+      throw std::runtime_error("machine profile " + command.profile.string() +
+                               " not found: the calibration is stored beside it (give --profile)");
+    }
     const scan::ScanInput input = open_with_angles(command.input, command.angles);
     if (!input.has_angles()) {
       throw std::runtime_error("calibration needs each image's commanded angle (give --angles)");
@@ -257,7 +264,8 @@ int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostre
           "reconstruction is not good enough to calibrate from",
           100 * cal.ring_rms_residual / cal.radius, 100 * kMaxRingResidualRatio));
     }
-    const fs::path path = command.calibration ? *command.calibration : default_calibration_path();
+    const fs::path path =
+        command.calibration ? *command.calibration : calibration_path_for_profile(command.profile);
     save_calibration(cal, path);
     print_calibration(cal, path, out);
     return 0;

@@ -17,12 +17,16 @@ class App;
 
 namespace sfm {
 
+// The machine profile built in (mechanics/profile/turntable.toml of the source tree).
+std::filesystem::path default_profile();
+
 struct ReconstructCommand {
   std::filesystem::path input;                  // scan folder or plain folder of images
   std::optional<std::filesystem::path> out;     // default <scan>/reconstruction; required for plain
   std::optional<std::filesystem::path> angles;  // angle list for a plain folder
   std::optional<std::filesystem::path> ground_truth;  // reference poses (Middlebury *_par.txt)
-  std::optional<std::filesystem::path> calibration;   // default: default_calibration_path()
+  std::optional<std::filesystem::path> calibration;   // default: beside the machine profile
+  std::filesystem::path profile = default_profile();  // the machine the scan was taken on
   bool uncalibrated = false;                          // ignore any turntable calibration
   bool masks = true;
   size_t neighbours = 3;
@@ -41,7 +45,8 @@ struct CalibrateCommand {
   std::optional<std::filesystem::path> out;  // where `reconstruct` wrote its model
   std::optional<std::filesystem::path> angles;
   std::optional<std::filesystem::path> ground_truth;  // fit from these poses, not from a model
-  std::optional<std::filesystem::path> calibration;   // where to store it
+  std::optional<std::filesystem::path> calibration;   // where to store it (default: beside profile)
+  std::filesystem::path profile = default_profile();  // the machine profile it belongs to
 };
 
 // What the sparse stage leaves for the stages after it (dense reconstruction): the input, the

@@ -2,7 +2,6 @@
 
 #include <Eigen/SVD>
 
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -107,18 +106,9 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
   return cal;
 }
 
-std::filesystem::path default_calibration_path() {
-  const char* xdg = std::getenv("XDG_CONFIG_HOME");
-  const char* home = std::getenv("HOME");
-  std::filesystem::path base;
-  if (xdg && *xdg) {
-    base = xdg;
-  } else if (home && *home) {
-    base = std::filesystem::path(home) / ".config";
-  } else {
-    throw std::runtime_error("neither XDG_CONFIG_HOME nor HOME is set: give --calibration FILE");
-  }
-  return base / "scanhost" / "turntable-calibration.json";
+std::filesystem::path calibration_path_for_profile(const std::filesystem::path& profile) {
+  std::filesystem::path path = profile;
+  return path.replace_extension(".calibration.json");
 }
 
 void save_calibration(const TurntableCalibration& cal, const std::filesystem::path& path) {

@@ -47,9 +47,9 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
                                          const scan::CameraIntrinsics& camera,
                                          const std::string& source);
 
-// $XDG_CONFIG_HOME/scanhost/turntable-calibration.json (XDG_CONFIG_HOME defaults to ~/.config).
-// Throws std::runtime_error when neither XDG_CONFIG_HOME nor HOME is set.
-std::filesystem::path default_calibration_path();
+// Where a machine's calibration is stored: beside its profile, <profile stem>.calibration.json
+// (mechanics/profile/turntable.toml: mechanics/profile/turntable.calibration.json).
+std::filesystem::path calibration_path_for_profile(const std::filesystem::path& profile);
 
 // Writes atomically (temporary file, then rename), creating the folder. Throws on failure.
 void save_calibration(const TurntableCalibration& calibration, const std::filesystem::path& path);
