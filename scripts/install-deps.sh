@@ -12,7 +12,7 @@ packages=(
   # host hardware paths
   libserialport-dev libgpiod-dev libgphoto2-dev
   # vision and reconstruction
-  libopencv-dev colmap libpcl-dev libeigen3-dev libnanoflann-dev libtbb-dev
+  libopencv-dev libjpeg-dev colmap libpcl-dev libeigen3-dev libnanoflann-dev libtbb-dev
   # small host libraries
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests, fuzzing and benchmarks

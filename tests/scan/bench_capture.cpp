@@ -1,7 +1,9 @@
 // bench-capture: one scan against the fake board and camera with the default machine profile's
 // motion (trapezoidal moves, firmware settle) and a 1920x1080 camera, timed on the host.
 // Prints name=value lines: the per-shot cycle against the sum of its parts (move + settle +
-// exposure + transfer, as the fakes spent them), the host's overhead ratio and the whole capture.
+// exposure + transfer, as the fakes spent them), the host's overhead ratio and the whole capture;
+// then the host's own steps on the same images, each beside the unoptimised way (baseline): the
+// shot check (full-size cv::imdecode) and the commit (image, folder and journal fsynced in turn).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include <unistd.h>
 
 #include "capture/scan_loop.h"
+#include "capture/scan_writer.h"
 #include "fake_turntable.h"
 #include "profile/machine_profile.h"
 #include "spdlog/spdlog.h"
@@ -25,7 +28,8 @@ using Clock = std::chrono::steady_clock;
 // A 1920x1080 camera: exposes for `exposure_ms`, then renders and encodes the view (its transfer).
 class BenchCamera : public camera::Camera {
  public:
-  BenchCamera(fakes::FakeTurntable& board, int exposure_ms) : board_(board), exposure_ms_(exposure_ms) {
+  BenchCamera(fakes::FakeTurntable& board, int exposure_ms)
+      : board_(board), exposure_ms_(exposure_ms) {
     texture_ = cv::Mat(1080, 1920, CV_8UC3);
     cv::randu(texture_, 40, 220);
     cv::GaussianBlur(texture_, texture_, cv::Size(0, 0), 1.5);
@@ -41,15 +45,92 @@ class BenchCamera : public camera::Camera {
     camera::Frame frame;
     cv::imencode(".jpg", view, frame.encoded, {cv::IMWRITE_JPEG_QUALITY, 90});
     seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    if (samples.size() < 8) samples.push_back(frame.encoded);
     return frame;
   }
-  double seconds = 0;  // spent inside capture(): exposure and transfer
+  double seconds = 0;                         // spent inside capture(): exposure and transfer
+  std::vector<std::vector<uint8_t>> samples;  // the first images, for the per-step figures
 
  private:
   fakes::FakeTurntable& board_;
   int exposure_ms_;
   cv::Mat texture_;
 };
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The shot check before this issue's work: a full-size decode through OpenCV, a 64-bit Laplacian
+// and a pass per exposure figure.
+double baseline_check(const std::vector<uint8_t>& encoded) {
+  const cv::Mat grey = cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
+  cv::Mat laplacian;
+  cv::Laplacian(grey, laplacian, CV_64F);
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(laplacian, mean, deviation);
+  const double level = cv::mean(grey)[0];
+  const int clipped = cv::countNonZero(grey <= 2) + cv::countNonZero(grey >= 253);
+  return deviation[0] + level + clipped;
+}
+
+// The commit before this issue's work: image, folder and journal fsynced one after the other.
+void baseline_commit(const fs::path& dir, int index, const std::vector<uint8_t>& image) {
+  const std::string name = capture::ScanFolder::file_for(index, ".jpg");
+  capture::write_file_atomically(dir / name, std::string(image.begin(), image.end()));
+  const std::string line = "{\"index\": " + std::to_string(index) + ", \"sha256\": \"" +
+                           capture::sha256_hex(image.data(), image.size()) + "\"}\n";
+  std::FILE* journal = std::fopen((dir / "journal.jsonl").c_str(), "a");
+  std::fputs(line.c_str(), journal);
+  std::fflush(journal);
+  ::fsync(::fileno(journal));
+  std::fclose(journal);
+}
+
+// Per-image milliseconds of the shot check and the commit, each against its baseline, over the
+// camera's sample images (the check alone, then the commit overlapped with it as scan_loop does).
+void host_steps(const std::vector<std::vector<uint8_t>>& samples, const fs::path& dir) {
+  const int rounds = 3;
+  double check = 0, check_base = 0, commit = 0, commit_base = 0, overlapped = 0;
+  double sink = 0;
+  capture::ScanManifest manifest;
+  manifest.images = rounds * static_cast<int>(samples.size());
+  capture::ScanFolder folder = capture::ScanFolder::create(dir / "new", manifest);
+  fs::create_directories(dir / "base/images");
+  int index = 0;
+  for (int round = 0; round < rounds; ++round) {
+    for (const std::vector<uint8_t>& image : samples) {
+      auto start = Clock::now();
+      sink += baseline_check(image);
+      check_base += seconds_since(start);
+      start = Clock::now();
+      sink += capture::measure_shot(image).sharpness;
+      check += seconds_since(start);
+      start = Clock::now();
+      baseline_commit(dir / "base", index++, image);
+      commit_base += seconds_since(start);
+      capture::ShotRecord record;
+      record.index = folder.next_index();
+      start = Clock::now();
+      capture::StagedImage staged = folder.stage(image, ".jpg");
+      const auto checked = Clock::now();
+      sink += capture::measure_shot(image).sharpness;
+      const double check_time = seconds_since(checked);
+      folder.commit(record, std::move(staged));
+      overlapped += seconds_since(start);
+      commit += seconds_since(start) - check_time;
+    }
+  }
+  const double n = index;
+  std::printf("check_ms=%.2f\ncheck_baseline_ms=%.2f\ncheck_speedup=%.2f\n", 1000 * check / n,
+              1000 * check_base / n, check_base / check);
+  std::printf("commit_ms=%.2f\ncommit_baseline_ms=%.2f\ncommit_speedup=%.2f\n", 1000 * commit / n,
+              1000 * commit_base / n, commit_base / commit);
+  std::printf("check_and_commit_ms=%.2f\ncheck_and_commit_baseline_ms=%.2f\n",
+              1000 * overlapped / n, 1000 * (check_base + commit_base) / n);
+  std::printf("check_and_commit_speedup=%.2f\n", (check_base + commit_base) / overlapped);
+  if (sink < 0) std::printf("never\n");  // keeps the measured work from being optimised away
+}
 
 }  // namespace
 
@@ -75,15 +156,16 @@ int main(int argc, char** argv) {
   manifest.images = images;
   capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest);
   const capture::ScanSummary s = capture::run_capture(folder, turntable, camera, {});
-  fs::remove_all(dir);
   if (!s.complete) {
+    fs::remove_all(dir);
     std::fprintf(stderr, "bench-capture: the scan did not complete\n");
     return 1;
   }
   // The parts are what the fakes really spent: motion and settle, exposure and transfer.
   const double parts = board.motion_seconds() + camera.seconds;
   std::printf("images=%d\n", images);
-  std::printf("profile_steps_per_rev=%u\nprofile_settle_ms=%u\n", p.steps_per_platter_rev(), p.settle_ms);
+  std::printf("profile_steps_per_rev=%u\nprofile_settle_ms=%u\n", p.steps_per_platter_rev(),
+              p.settle_ms);
   std::printf("shot_cycle_ms=%.2f\n", 1000 * s.seconds / images);
   std::printf("shot_parts_ms=%.2f\n", 1000 * parts / images);
   std::printf("shot_move_settle_ms=%.2f\n", 1000 * board.motion_seconds() / images);
@@ -91,7 +173,14 @@ int main(int argc, char** argv) {
   std::printf("host_overhead_ms=%.2f\n", 1000 * (s.seconds - parts) / images);
   std::printf("host_overhead_ratio=%.4f\n", (s.seconds - parts) / parts);
   std::printf("host_overhead_target=0.05\n");
+  // Where the overhead went, from the loop's own phase clocks: noticing `@done` late (the link),
+  // and the shot's own steps between image received and next MOVE (check, commit, log).
+  std::printf("overhead_board_link_ms=%.2f\n",
+              1000 * (s.phases.move - board.motion_seconds()) / images);
+  std::printf("overhead_shot_steps_ms=%.2f\n", 1000 * s.phases.host / images);
   std::printf("capture_s=%.2f\ncapture_parts_s=%.2f\n", s.seconds, parts);
   std::printf("capture_vs_parts_ratio=%.4f\n", s.seconds / parts);
+  host_steps(camera.samples, dir / "steps");
+  fs::remove_all(dir);
   return 0;
 }

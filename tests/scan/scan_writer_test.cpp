@@ -133,4 +133,59 @@ TEST(ScanWriter, AtomicWriteReplacesWholeFiles) {
   EXPECT_THROW(capture::write_file_atomically(dir / "missing/a.txt", "x"), std::runtime_error);
 }
 
+TEST(ScanWriter, ADroppedStagedImageLeavesNothing) {
+  const fs::path dir = fresh_dir("dropped");
+  capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(2));
+  { capture::StagedImage rejected = folder.stage(fakes::platter_image(0), ".jpg"); }
+  EXPECT_TRUE(fs::is_empty(dir / "images")) << "a rejected shot's file is removed";
+  capture::StagedImage kept = folder.stage(fakes::platter_image(1), ".jpg");
+  capture::ShotRecord record;
+  folder.commit(record, std::move(kept));
+  EXPECT_TRUE(fs::exists(dir / "images/0000.jpg"));
+  EXPECT_FALSE(fs::exists(dir / "images/0000.jpg.tmp"));
+  EXPECT_EQ(capture::ScanFolder::open_for_resume(dir).next_index(), 1);
+}
+
+TEST(ScanWriter, ResumeFinishesACommitCutShortBeforeTheRename) {
+  const fs::path dir = fresh_dir("cut_before_rename");
+  {
+    capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(3));
+    commit_shot(folder);
+    commit_shot(folder);
+  }
+  // The journal record reached the disk, the rename did not.
+  fs::rename(dir / "images/0001.jpg", dir / "images/0001.jpg.tmp");
+  capture::ScanFolder folder = capture::ScanFolder::open_for_resume(dir);
+  EXPECT_EQ(folder.next_index(), 2);
+  EXPECT_TRUE(fs::exists(dir / "images/0001.jpg"));
+  EXPECT_FALSE(fs::exists(dir / "images/0001.jpg.tmp"));
+}
+
+TEST(ScanWriter, ResumeDropsALastRecordWhoseImageNeverArrived) {
+  const fs::path dir = fresh_dir("image_lost");
+  {
+    capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(3));
+    commit_shot(folder);
+    commit_shot(folder);
+  }
+  fs::rename(dir / "images/0001.jpg", dir / "images/0001.jpg.tmp");
+  std::ofstream(dir / "images/0001.jpg.tmp", std::ios::app) << "torn";  // not the recorded bytes
+  capture::ScanFolder folder = capture::ScanFolder::open_for_resume(dir);
+  EXPECT_EQ(folder.next_index(), 1) << "shot 1 is taken again";
+  EXPECT_FALSE(fs::exists(dir / "images/0001.jpg.tmp"));
+  EXPECT_EQ(capture::ScanFolder::open_for_resume(dir).next_index(), 1) << "the journal was cut";
+}
+
+TEST(ScanWriter, ResumeRefusesAMissingEarlierImage) {
+  const fs::path dir = fresh_dir("earlier_lost");
+  {
+    capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(3));
+    commit_shot(folder);
+    commit_shot(folder);
+  }
+  fs::remove(dir / "images/0000.jpg");
+  EXPECT_THROW(capture::ScanFolder::open_for_resume(dir), std::runtime_error)
+      << "only the last record can be a commit cut short";
+}
+
 }  // namespace

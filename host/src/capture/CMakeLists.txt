@@ -2,6 +2,7 @@
 # progress, and the `scan` / `board` subcommands built on them.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(OpenSSL REQUIRED)
+find_package(JPEG REQUIRED)  # shot checks: scaled, strict decoding
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(spdlog CONFIG REQUIRED)
 find_package(tomlplusplus CONFIG REQUIRED)
@@ -16,7 +17,7 @@ add_library(scanhost_capture STATIC
 target_include_directories(scanhost_capture PUBLIC ${SCANHOST_SRC} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(scanhost_capture
   PUBLIC scanhost_board scanhost_camera scanhost_config scanhost_util nlohmann_json::nlohmann_json spdlog::spdlog
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenSSL::Crypto)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs OpenSSL::Crypto JPEG::JPEG)
 
 add_library(scanhost_scan_commands STATIC ../app/scan_command.cpp ../app/scan_sim.cpp
   ../app/board_command.cpp)

@@ -50,6 +50,7 @@ void shoot(ScanFolder& folder, camera::Camera& camera, ShotChecker& checker,
       continue;
     }
     summary.phases.capture += since(start);
+    StagedImage staged = folder.stage(frame.encoded, frame.extension);  // fsyncs during the check
     const ShotQuality quality = measure_shot(frame.encoded);
     if (const std::optional<std::string> problem = checker.problem(quality)) {
       record.rejected.push_back(*problem);
@@ -61,7 +62,7 @@ void shoot(ScanFolder& folder, camera::Camera& camera, ShotChecker& checker,
     record.sharpness = quality.sharpness;
     record.mean_level = quality.mean_level;
     record.attempts = attempt + 1;
-    folder.commit(record, frame.encoded, frame.extension);
+    folder.commit(record, std::move(staged));
     checker.accept(quality.sharpness);
     ++summary.taken;
     if (reported) {

@@ -1,7 +1,7 @@
 // The writing side of the scan folder (scan/scan_folder.h reads it): scan.json written once,
-// each image written atomically (temporary file, fsync, rename) and then its journal record
-// appended and fsynced, so that after a crash or Ctrl-C the folder holds only whole shots and
-// `--resume` continues at the first missing one.
+// each image written atomically (temporary file, fsync, rename, folder fsync) and its journal
+// record appended and fsynced before commit() returns, so that after a crash or Ctrl-C the folder
+// holds only whole shots and `--resume` continues at the first missing one.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,11 +21,11 @@ struct ScanManifest {
   double start_deg = 0;
   int direction = +1;  // +1 counter-clockwise from above, -1 clockwise
   std::string mode = "step";
-  std::string camera;            // the camera's description
-  std::string board;             // firmware identity from the boot banner
-  nlohmann::json profile;        // the machine profile in use
-  nlohmann::json intrinsics;     // scan::CameraIntrinsics as JSON when known, else null
-  std::string created;           // UTC, ISO 8601
+  std::string camera;         // the camera's description
+  std::string board;          // firmware identity from the boot banner
+  nlohmann::json profile;     // the machine profile in use
+  nlohmann::json intrinsics;  // scan::CameraIntrinsics as JSON when known, else null
+  std::string created;        // UTC, ISO 8601
 
   // The turntable angle of shot `index`: start + direction * index * 360 / N (not wrapped).
   double commanded_deg(int index) const;
@@ -39,10 +40,30 @@ struct ShotRecord {
   std::string received_at;
   double sharpness = 0;
   double mean_level = 0;
-  int attempts = 1;                  // captures taken for this shot, the kept one included
+  int attempts = 1;                   // captures taken for this shot, the kept one included
   std::vector<std::string> rejected;  // why the earlier attempts were not kept
   std::string camera;
   std::string sha256;  // of the image file
+};
+
+// A shot's image on its way to disk: ScanFolder::stage() writes its temporary file, fsyncs it and
+// takes its SHA-256 on a worker thread while the shot is checked; commit() makes it the shot's
+// file. Dropped uncommitted (a rejected shot, Ctrl-C), it waits for the worker and removes the
+// file.
+class StagedImage {
+ public:
+  StagedImage(StagedImage&& other) noexcept;
+  StagedImage& operator=(StagedImage&&) = delete;
+  ~StagedImage();
+
+ private:
+  friend class ScanFolder;
+  StagedImage() = default;
+  int index_ = 0;
+  std::string file_;                  // relative to the scan folder
+  std::filesystem::path temporary_;   // beside the final file
+  std::future<std::string> written_;  // the SHA-256 once the bytes are on disk
+  bool pending_ = true;               // the temporary file still belongs to this object
 };
 
 class ScanFolder {
@@ -51,7 +72,9 @@ class ScanFolder {
   // std::runtime_error naming the folder.
   static ScanFolder create(const std::filesystem::path& dir, const ScanManifest& manifest);
   // Opens a folder written by create(): reads scan.json and the journal, drops a torn last
-  // journal line and stray temporary files, checks every kept image against its checksum.
+  // journal line and stray temporary files, checks every kept image against its checksum. A last
+  // record whose image never got its name (a crash inside commit()) is completed from its
+  // fsynced temporary file when that matches the checksum, else dropped.
   static ScanFolder open_for_resume(const std::filesystem::path& dir);
 
   const std::filesystem::path& dir() const { return dir_; }
@@ -62,8 +85,13 @@ class ScanFolder {
   bool complete() const { return next_index() >= manifest_.images; }
   // The file name (relative) that shot `index` gets.
   static std::string file_for(int index, const std::string& extension);
-  // Writes the image atomically, then appends its record; `record.index` must be next_index().
-  // Fills in record.file and record.sha256.
+  // Starts writing the image of shot next_index() to its temporary file (see StagedImage).
+  StagedImage stage(const std::vector<uint8_t>& image, const std::string& extension) const;
+  // Waits for the staged file, renames it into place, then fsyncs the folder and appends and
+  // fsyncs the record, both at once; `record.index` must be next_index(). Fills in record.file
+  // and record.sha256. Throws std::runtime_error naming the file and the system's reason.
+  void commit(ShotRecord record, StagedImage image);
+  // stage() and commit() in one.
   void commit(ShotRecord record, const std::vector<uint8_t>& image, const std::string& extension);
 
  private:

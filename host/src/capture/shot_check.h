@@ -1,5 +1,6 @@
-// Checks one captured image before it is kept: it decodes, it is sharp enough against the scan's
-// running median (variance of the Laplacian), and it is neither too dark nor too bright.
+// Checks one captured image before it is kept: it decodes without damage, it is sharp enough
+// against the scan's running median (variance of the Laplacian), and it is neither too dark nor
+// too bright.
 #pragma once
 
 #include <cstdint>
@@ -11,14 +12,21 @@ namespace capture {
 
 struct ShotQuality {
   bool decoded = false;
-  int width = 0;
+  int width = 0;  // of the image
   int height = 0;
+  int scale = 1;                // measured at 1/scale of its size (see measure_shot)
   double sharpness = 0;         // variance of the Laplacian of the grey image
   double mean_level = 0;        // mean grey level, 0..255
   double clipped_fraction = 0;  // pixels at 0..2 or 253..255
 };
 
-// Decodes the image (any format OpenCV reads) and measures it.
+// The smallest long side an image is measured at: a JPEG of at least twice this is decoded at
+// 1/2, 1/4 or 1/8 of its size (libjpeg's scaled IDCT), the whole stream still entropy-decoded.
+constexpr int kMeasuredLongSide = 960;
+
+// Decodes the image and measures it. A JPEG counts as decoded only when its whole stream is
+// undamaged (libjpeg's corrupt-data warnings and a missing end marker fail it); other formats go
+// through OpenCV.
 ShotQuality measure_shot(const std::vector<uint8_t>& encoded);
 
 struct CheckPolicy {
