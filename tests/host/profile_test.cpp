@@ -59,6 +59,42 @@ TEST(MachineProfile, RejectsBadValuesNamingTheKey) {
   EXPECT_NE(load_error("[motor\n").find(":1:"), std::string::npos);
 }
 
+TEST(MachineProfile, CameraSectionGivesTheIntrinsicsAndAim) {
+  const profile::MachineProfile shipped = profile::load_profile(MACHINE_PROFILE_PATH);
+  EXPECT_EQ(shipped.camera_image_width, 1280u) << "the issue's default resolution";
+  EXPECT_EQ(shipped.camera_image_height, 960u);
+  EXPECT_DOUBLE_EQ(shipped.camera_cx(), 640) << "no cx_px: the image centre";
+  EXPECT_DOUBLE_EQ(shipped.camera_cy(), 480);
+  const auto p = profile::load_profile(write_profile("camera", R"(
+[camera]
+image_width = 800
+image_height = 600
+focal_px = 950.5
+cx_px = 401.25
+aim_height_mm = 55
+)"));
+  EXPECT_EQ(p.camera_image_width, 800u);
+  EXPECT_EQ(p.camera_image_height, 600u);
+  EXPECT_DOUBLE_EQ(p.camera_focal_px, 950.5);
+  EXPECT_DOUBLE_EQ(p.camera_cx(), 401.25);
+  EXPECT_DOUBLE_EQ(p.camera_cy(), 300);
+  EXPECT_DOUBLE_EQ(p.camera_aim_height_mm, 55);
+}
+
+TEST(MachineProfile, RejectsBadCameraValuesNamingTheKey) {
+  EXPECT_NE(load_error("[camera]\nimage_width = 10\n").find("[camera] image_width must be in"),
+            std::string::npos);
+  EXPECT_NE(load_error("[camera]\nfocal_px = 0\n").find("[camera] focal_px is out of range"),
+            std::string::npos);
+  EXPECT_NE(load_error("[camera]\nfocal_px = \"wide\"\n").find("focal_px must be a number"),
+            std::string::npos);
+  EXPECT_NE(load_error("[camera]\nimage_width = 640\ncx_px = 700\n")
+                .find("[camera] cx_px must lie inside image_width"),
+            std::string::npos);
+  EXPECT_NE(load_error("[camera]\ncy_px = -1\n").find("[camera] cy_px is out of range"),
+            std::string::npos);
+}
+
 TEST(MachineProfile, FirmwareHeaderCarriesTheProfilesNumbers) {
   const profile::MachineProfile p = profile::load_profile(MACHINE_PROFILE_PATH);
   const std::string header = profile::firmware_defaults_header(p, "turntable.toml");

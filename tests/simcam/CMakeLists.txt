@@ -5,13 +5,17 @@ add_executable(simcam_tests
   exposure_test.cpp
   ground_truth_test.cpp
   network_camera_test.cpp
-  camera_faults_test.cpp)
+  camera_faults_test.cpp
+  camera_model_test.cpp)
 target_link_libraries(simcam_tests PRIVATE scanhost_sim_camera opencv_features2d GTest::gtest_main)
-target_compile_definitions(simcam_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+target_compile_definitions(simcam_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}"
+                           SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}")
 gtest_discover_tests(simcam_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simcam)
 
 # bench-simcam: build it in a Release tree for figures that mean anything. Not part of `all`.
 add_executable(bench_simcam EXCLUDE_FROM_ALL bench_simcam.cpp)
 target_link_libraries(bench_simcam PRIVATE scanhost_sim_camera)
+target_compile_definitions(bench_simcam PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}"
+                           SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}")
 add_custom_target(bench-simcam COMMAND bench_simcam DEPENDS bench_simcam USES_TERMINAL
-  COMMENT "bench-simcam: render on all cores vs one core, blurred exposure, capture over TCP")
+  COMMENT "bench-simcam: row spans vs bounding box, all cores vs one, blur, capture, TCP")

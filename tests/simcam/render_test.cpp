@@ -2,6 +2,7 @@
 // camera projects them, at every platter angle.
 #include <gtest/gtest.h>
 
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/render.h"
@@ -101,6 +102,20 @@ TEST(RenderGeometry, EveryObjectPixelLiesOnTheObjectsSurface) {
   EXPECT_LT(worst, 0.5) << "mm off the box's surface";
 }
 
+TEST(RenderGeometry, RowSpansDrawExactlyWhatTheBoundingBoxWalkDraws) {
+  // The fast walk (binned bands, row spans) against the plain one, pixel for pixel, on a scene
+  // with large (backdrop), small (vase) and near-clipped (table) triangles.
+  const sim::PinholeCamera cam = simcam_test::test_camera(480, 360);
+  const sim::Scene& scene = simcam_test::scene_with(sim::ObjectKind::kVase);
+  for (double angle : {0.0, 133.0}) {
+    const sim::RenderImage fast = sim::render(scene, cam, angle, sim::Raster::kSpans);
+    const sim::RenderImage plain = sim::render(scene, cam, angle, sim::Raster::kBoundingBox);
+    EXPECT_EQ(cv::countNonZero(fast.labels != plain.labels), 0) << "at " << angle << "°";
+    EXPECT_EQ(cv::norm(fast.depth, plain.depth, cv::NORM_INF), 0);
+    EXPECT_EQ(cv::norm(fast.colour, plain.colour, cv::NORM_INF), 0);
+  }
+}
+
 TEST(RenderScene, LabelsShowObjectPlatterAndBackgroundOnly) {
   const sim::PinholeCamera cam = simcam_test::test_camera();
   const sim::RenderImage r = sim::render(simcam_test::scene_with(sim::ObjectKind::kVase), cam, 0);
@@ -112,6 +127,80 @@ TEST(RenderScene, LabelsShowObjectPlatterAndBackgroundOnly) {
   EXPECT_GT(object, total / 20);
   EXPECT_GT(platter, total / 50);
   EXPECT_GT(background, total / 4);
+}
+
+TEST(RenderScene, BackgroundIsStaticAndTextured) {
+  // The backdrop and table stay put while the platter turns, and carry features of their own
+  // (what makes turntable photogrammetry hard: SfM must not lock onto them).
+  const sim::PinholeCamera cam = simcam_test::test_camera();
+  const sim::Scene& scene = simcam_test::scene_with(sim::ObjectKind::kVase);
+  const sim::RenderImage a = sim::render(scene, cam, 0);
+  const sim::RenderImage b = sim::render(scene, cam, 90);
+  const uint8_t bg = uint8_t(sim::Part::kBackground);
+  const cv::Mat both = (a.labels == bg) & (b.labels == bg);
+  ASSERT_GT(cv::countNonZero(both), cam.width * cam.height / 4);
+  cv::Mat diff;
+  cv::absdiff(a.colour, b.colour, diff);
+  std::vector<cv::Mat> channels;
+  cv::split(diff, channels);
+  for (const cv::Mat& c : channels) {
+    double m = 0;
+    cv::minMaxLoc(c, nullptr, &m, nullptr, nullptr, both);
+    EXPECT_LT(m, 1e-3) << "a background pixel changed with the platter's angle";
+  }
+  cv::Mat grey, inner;
+  a.colour.convertTo(grey, CV_8UC3);
+  cv::cvtColor(grey, grey, cv::COLOR_BGR2GRAY);
+  cv::erode(a.labels == bg, inner, cv::Mat(), cv::Point(-1, -1), 4);
+  std::vector<cv::KeyPoint> keys;
+  cv::SIFT::create()->detect(grey, keys, inner);
+  EXPECT_GT(keys.size(), 100u) << "the background is textured";
+}
+
+// Mean colour of a render's pixels around a point (platter frame) at a platter angle.
+cv::Scalar colour_at(const sim::RenderImage& r, const sim::PinholeCamera& cam, double angle,
+                     const Eigen::Vector3d& p) {
+  Eigen::Vector2d px;
+  EXPECT_TRUE(sim::project_platter_point(cam, angle, p, &px));
+  return cv::mean(r.colour(cv::Rect(int(px.x()) - 2, int(px.y()) - 2, 5, 5)));
+}
+
+TEST(RenderScene, LightingIsLambertianFromALightFixedInTheWorld) {
+  // A white square's level is 255 × (ambient + diffuse × max(0, n·l)), n the normal of the side
+  // seen, turned with the platter, l the world's light direction.
+  const sim::PinholeCamera cam = simcam_test::test_camera(320, 240);
+  struct Case {
+    Eigen::Vector3f normal;  // platter frame
+    double angle;
+  };
+  const std::vector<Case> cases = {{{0, -1, 0}, 0},
+                                   {Eigen::Vector3f(-1, -1, 0).normalized(), 0},
+                                   {Eigen::Vector3f(1, -1, 0).normalized(), 0},
+                                   {Eigen::Vector3f(0, -1, 1).normalized(), 0},
+                                   {{0, -1, 0}, 40},
+                                   {{0, -1, 0}, -50}};
+  std::vector<double> levels;
+  for (const Case& c : cases) {
+    sim::Scene scene;
+    scene.textures = {cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(255))};
+    const Eigen::Vector3f centre(0, 0, 60);
+    const Eigen::Vector3f u = c.normal.cross(Eigen::Vector3f::UnitZ()).normalized() * 40;
+    const Eigen::Vector3f v = c.normal.cross(u).normalized() * 40;
+    scene.turning.push_back(sim::make_rectangle(centre - u / 2 - v / 2, u, v, 1, 1));
+    const sim::RenderImage r = sim::render(scene, cam, c.angle);
+    const Eigen::Vector3f n = (sim::world_from_platter(c.angle).linear().cast<float>() * c.normal);
+    const double expected =
+        255 * (scene.light.ambient + scene.light.diffuse * std::max(0.0f, n.dot(scene.light.to_light)));
+    const cv::Scalar got = colour_at(r, cam, c.angle, centre.cast<double>());
+    for (int ch = 0; ch < 3; ++ch) {
+      EXPECT_NEAR(got[ch], expected, 1.0) << "normal " << c.normal.transpose() << " at " << c.angle;
+    }
+    levels.push_back(got[0]);
+  }
+  EXPECT_GT(*std::max_element(levels.begin(), levels.end()) -
+                *std::min_element(levels.begin(), levels.end()),
+            50)
+      << "the light must make a difference";
 }
 
 TEST(RenderScene, BunnyIsScaledOntoThePlatter) {

@@ -35,6 +35,14 @@ class Reader {
     *out = *value;
   }
 
+  void real(const char* section, const char* key, std::optional<double>* out, double min,
+            double max) {
+    double value = 0;
+    if (find(section, key) == nullptr) return;
+    real(section, key, &value, min, max);
+    *out = value;
+  }
+
   void boolean(const char* section, const char* key, bool* out) {
     const toml::node* node = find(section, key);
     if (node == nullptr) return;
@@ -111,12 +119,20 @@ MachineProfile load_profile(const std::filesystem::path& path) {
   r.real("platter", "max_object_height_mm", &p.max_object_height_mm, 1, 2000);
   r.real("camera", "distance_mm", &p.camera_distance_mm, 50, 10000);
   r.real("camera", "height_mm", &p.camera_height_mm, -1000, 10000);
+  r.real("camera", "aim_height_mm", &p.camera_aim_height_mm, -1000, 10000);
+  r.integer("camera", "image_width", &p.camera_image_width, 64, 16384);
+  r.integer("camera", "image_height", &p.camera_image_height, 48, 16384);
+  r.real("camera", "focal_px", &p.camera_focal_px, 1, 1e6);
+  r.real("camera", "cx_px", &p.camera_cx_px, 0, 16384);
+  r.real("camera", "cy_px", &p.camera_cy_px, 0, 16384);
 
   if (p.dc_pwm_min > p.dc_pwm_max) r.fail("dc", "pwm_min", "must not exceed pwm_max");
   if (uint64_t{p.steps_per_rev} * p.step_mode * p.gear_platter_teeth % p.gear_motor_teeth != 0) {
     r.fail("gear", "motor_teeth", "must divide steps_per_rev x step_mode x platter_teeth: a platter "
            "revolution must be a whole number of steps, or positions drift");
   }
+  if (p.camera_cx() > p.camera_image_width) r.fail("camera", "cx_px", "must lie inside image_width");
+  if (p.camera_cy() > p.camera_image_height) r.fail("camera", "cy_px", "must lie inside image_height");
   if (p.max_object_diameter_mm > p.platter_diameter_mm) {
     r.fail("platter", "max_object_diameter_mm", "must not exceed diameter_mm");
   }

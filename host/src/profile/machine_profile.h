@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace profile {
@@ -31,6 +32,15 @@ struct MachineProfile {
   double max_object_height_mm = 250;
   double camera_distance_mm = 450;
   double camera_height_mm = 120;
+  double camera_aim_height_mm = 70;  // the point on the rotation axis the camera looks at
+  uint32_t camera_image_width = 1280, camera_image_height = 960;
+  double camera_focal_px = 1400;                     // fx = fy, pixels, at the image size above
+  std::optional<double> camera_cx_px, camera_cy_px;  // principal point; absent: the centre
+
+  // The principal point: the profile's, or the image centre (width / 2, height / 2, with the
+  // top-left pixel's centre at (0.5, 0.5) as in COLMAP).
+  double camera_cx() const { return camera_cx_px.value_or(camera_image_width / 2.0); }
+  double camera_cy() const { return camera_cy_px.value_or(camera_image_height / 2.0); }
 
   // Motor steps (in the step mode) for one platter revolution; a whole number only when the gear
   // teeth divide evenly, which validation demands.

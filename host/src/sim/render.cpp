@@ -187,27 +187,56 @@ struct BandBuffers {
   std::vector<float> l1, l2;  // screen-space barycentric weights of corners 1 and 2
 };
 
-void raster_band(const std::vector<ScreenTriangle>& tris, int width, int row0, int row1,
-                 BandBuffers& b) {
+// Columns [c_lo, c_hi] of the row at py that may hold pixel centres inside the triangle: the
+// interval where its three edge functions are >= 0, widened by a pixel against rounding (the
+// exact per-pixel test follows). False when the row misses the triangle.
+inline bool row_span(const ScreenTriangle& s, double py, int* c_lo, int* c_hi) {
+  double lo = *c_lo - 0.5, hi = *c_hi + 1.5;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector2f& a = s.xy[(k + 1) % 3];
+    const Eigen::Vector2f& b = s.xy[(k + 2) % 3];
+    const double dx = double(b.x()) - a.x(), dy = double(b.y()) - a.y();
+    const double rhs = dx * (py - a.y());  // edge >= 0  <=>  dy * (px - a.x) <= rhs
+    if (dy > 0) {
+      hi = std::min(hi, a.x() + rhs / dy);
+    } else if (dy < 0) {
+      lo = std::max(lo, a.x() + rhs / dy);
+    } else if (rhs < 0) {
+      return false;
+    }
+  }
+  if (!(lo <= hi + 2)) return false;  // also keeps both finite (an edge with a tiny dy)
+  *c_lo = std::max(*c_lo, int(std::ceil(lo - 0.5)) - 1);
+  *c_hi = std::min(*c_hi, int(std::floor(hi - 0.5)) + 1);
+  return *c_lo <= *c_hi;
+}
+
+void raster_band(const std::vector<ScreenTriangle>& tris, const std::vector<int>& band_tris,
+                 Raster raster, int width, int row0, int row1, BandBuffers& b) {
   const size_t n = size_t(width) * (row1 - row0);
   b.inv_z.assign(n, 0.0f);
   b.tri.assign(n, -1);
   b.l1.resize(n);
   b.l2.resize(n);
-  for (size_t t = 0; t < tris.size(); ++t) {
+  const bool spans = raster == Raster::kSpans;
+  const size_t count = spans ? band_tris.size() : tris.size();
+  for (size_t k = 0; k < count; ++k) {
+    const int t = spans ? band_tris[k] : static_cast<int>(k);
     const ScreenTriangle& s = tris[t];
     // Pixel centres (col + 0.5, row + 0.5) inside the bounding box.
     const int r_lo = std::max(row0, int(std::ceil(s.y_min - 0.5f)));
     const int r_hi = std::min(row1 - 1, int(std::floor(s.y_max - 0.5f)));
     if (r_lo > r_hi) continue;
-    const int c_lo = std::max(0, int(std::ceil(s.x_min - 0.5f)));
-    const int c_hi = std::min(width - 1, int(std::floor(s.x_max - 0.5f)));
-    if (c_lo > c_hi) continue;
+    const int box_lo = std::max(0, int(std::ceil(s.x_min - 0.5f)));
+    const int box_hi = std::min(width - 1, int(std::floor(s.x_max - 0.5f)));
+    if (box_lo > box_hi) continue;
     const double area = edge(s.xy[0], s.xy[1], s.xy[2].x(), s.xy[2].y());
     const bool own0 = owns_edge(s.xy[1], s.xy[2]), own1 = owns_edge(s.xy[2], s.xy[0]),
                own2 = owns_edge(s.xy[0], s.xy[1]);
     for (int r = r_lo; r <= r_hi; ++r) {
       const double py = r + 0.5;
+      int c_lo = box_lo, c_hi = box_hi;
+      if (spans && !row_span(s, py, &c_lo, &c_hi)) continue;
       for (int c = c_lo; c <= c_hi; ++c) {
         const double px = c + 0.5;
         const double w0 = edge(s.xy[1], s.xy[2], px, py);
@@ -220,7 +249,7 @@ void raster_band(const std::vector<ScreenTriangle>& tris, int width, int row0, i
         const size_t i = size_t(r - row0) * width + c;
         if (inv_z <= b.inv_z[i]) continue;
         b.inv_z[i] = inv_z;
-        b.tri[i] = static_cast<int>(t);
+        b.tri[i] = t;
         b.l1[i] = l1;
         b.l2[i] = l2;
       }
@@ -257,7 +286,8 @@ void shade_band(const Scene& scene, const std::vector<ScreenTriangle>& tris, int
 
 }  // namespace
 
-RenderImage render(const Scene& scene, const PinholeCamera& camera, double platter_angle_deg) {
+RenderImage render(const Scene& scene, const PinholeCamera& camera, double platter_angle_deg,
+                   Raster raster) {
   const Eigen::Isometry3d camera_from_world = camera.world_from_camera.inverse();
   const Eigen::Isometry3d world_from_turning = world_from_platter(platter_angle_deg);
   std::vector<ScreenTriangle> tris;
@@ -275,11 +305,20 @@ RenderImage render(const Scene& scene, const PinholeCamera& camera, double platt
   out.labels = cv::Mat(camera.height, camera.width, CV_8UC1, cv::Scalar(0));
   out.depth = cv::Mat(camera.height, camera.width, CV_32FC1, cv::Scalar(0));
   const int bands = (camera.height + kBandRows - 1) / kBandRows;
+  // Each band's triangles, in scene order (so that equal depths resolve as in one list).
+  std::vector<std::vector<int>> band_tris(raster == Raster::kSpans ? bands : 0);
+  for (size_t t = 0; t < tris.size() && !band_tris.empty(); ++t) {
+    const int lo = std::clamp(int(std::floor(tris[t].y_min - 0.5f)) / kBandRows, 0, bands - 1);
+    const int hi = std::clamp(int(std::ceil(tris[t].y_max - 0.5f)) / kBandRows, 0, bands - 1);
+    for (int band = lo; band <= hi; ++band) band_tris[band].push_back(static_cast<int>(t));
+  }
+  static const std::vector<int> none;
   tbb::parallel_for(tbb::blocked_range<int>(0, bands), [&](const tbb::blocked_range<int>& range) {
     BandBuffers buffers;
     for (int band = range.begin(); band < range.end(); ++band) {
       const int row0 = band * kBandRows, row1 = std::min(camera.height, row0 + kBandRows);
-      raster_band(tris, camera.width, row0, row1, buffers);
+      raster_band(tris, band_tris.empty() ? none : band_tris[band], raster, camera.width, row0,
+                  row1, buffers);
       shade_band(scene, tris, camera.width, row0, row1, buffers, out);
     }
   });

@@ -1,7 +1,8 @@
 // Software z-buffer rasterizer of the virtual scene. Written by hand because CI has no GPU and no
 // GL context, and no packaged CPU renderer gives a depth and a label image beside the colours.
 // Perspective-correct texture coordinates and normals, Lambertian shading, no anti-aliasing;
-// rows are rendered in parallel bands with TBB.
+// rows are rendered in parallel bands with TBB, each band testing only the row spans of the
+// triangles that reach it.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -47,7 +48,13 @@ struct RenderImage {
   cv::Mat depth;   // CV_32FC1, camera-frame z in mm, 0 where nothing is seen
 };
 
+// How the rasterizer finds a triangle's pixels: kSpans bins triangles into bands of rows and
+// tests only each row's span of the triangle; kBoundingBox tests every pixel of its bounding box
+// in every band (the earlier, slower walk: bench-simcam's baseline). Both draw the same image.
+enum class Raster { kSpans, kBoundingBox };
+
 // Renders the scene with the platter at `platter_angle_deg`.
-RenderImage render(const Scene& scene, const PinholeCamera& camera, double platter_angle_deg);
+RenderImage render(const Scene& scene, const PinholeCamera& camera, double platter_angle_deg,
+                   Raster raster = Raster::kSpans);
 
 }  // namespace sim

@@ -1,6 +1,7 @@
 #include "sim/render_camera.h"
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "sim/ground_truth.h"
@@ -8,14 +9,15 @@
 namespace sim {
 
 PinholeCamera make_camera(const profile::MachineProfile& profile, const CameraSettings& s) {
+  const double w0 = profile.camera_image_width, h0 = profile.camera_image_height;
   PinholeCamera c;
-  c.width = s.width;
-  c.height = s.height;
-  c.fx = c.fy = s.focal_px * s.width / 1280.0;
-  c.cx = s.width / 2.0;
-  c.cy = s.height / 2.0;
+  c.width = s.width > 0 ? s.width : s.height > 0 ? int(std::lround(s.height * w0 / h0)) : int(w0);
+  c.height = s.height > 0 ? s.height : int(std::lround(c.width * h0 / w0));
+  c.fx = c.fy = (s.focal_px > 0 ? s.focal_px : profile.camera_focal_px) * c.width / w0;
+  c.cx = profile.camera_cx() * c.width / w0;
+  c.cy = profile.camera_cy() * c.height / h0;
   c.world_from_camera = turntable_camera_pose(profile.camera_distance_mm, profile.camera_height_mm,
-                                              s.look_at_height_mm);
+                                              profile.camera_aim_height_mm);
   return c;
 }
 

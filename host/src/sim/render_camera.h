@@ -15,17 +15,18 @@
 
 namespace sim {
 
-// Camera settings the machine profile does not hold.
+// Overrides of the machine profile's [camera] section (command-line flags) and the settings the
+// profile does not hold.
 struct CameraSettings {
-  int width = 1280, height = 960;
-  double focal_px = 1400;         // at 1280 pixels wide; scaled with the width
-  double look_at_height_mm = 70;  // the point on the axis the camera aims at
+  int width = 0, height = 0;  // 0: the profile's image size; one alone keeps the aspect ratio
+  double focal_px = 0;        // 0: the profile's focal_px; either is at the profile's image size
   int jpeg_quality = 92;
   ExposureSettings exposure;
 };
 
-// The pinhole camera of the profile's [camera] section (distance from the axis, height above
-// the platter) with the settings' resolution and focal length; principal point at the centre.
+// The pinhole camera of the profile's [camera] section: its pose (distance from the axis,
+// height, aim point) and intrinsics; an image size other than the profile's scales the focal
+// length with the width and the principal point with each side.
 PinholeCamera make_camera(const profile::MachineProfile& profile, const CameraSettings& settings);
 
 class VirtualCamera {

@@ -145,9 +145,11 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   sub->add_option("--object", flags->objects, "Objects on the platter: bunny, vase, box, plain (low texture)")
       ->group(camera);
   sub->add_option("--bunny", flags->bunny, "The bunny's PLY mesh")->group(camera);
-  sub->add_option("--width", c.settings.width, "Image width")->check(CLI::Range(64, 8192))->group(camera);
-  sub->add_option("--height", c.settings.height, "Image height")->check(CLI::Range(48, 8192))->group(camera);
-  sub->add_option("--focal", c.settings.focal_px, "Focal length in pixels at 1280 wide")
+  sub->add_option("--width", c.settings.width, "Image width (default: the profile's image_width)")
+      ->check(CLI::Range(64, 8192))->group(camera);
+  sub->add_option("--height", c.settings.height, "Image height (default: the profile's; or kept in aspect)")
+      ->check(CLI::Range(48, 8192))->group(camera);
+  sub->add_option("--focal", c.settings.focal_px, "Focal length, pixels at the profile's image size")
       ->check(CLI::PositiveNumber)->group(camera);
   sub->add_option("--latency", c.settings.exposure.latency_s, "Trigger-to-exposure latency, seconds")
       ->check(CLI::NonNegativeNumber)->group(camera);

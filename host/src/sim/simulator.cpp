@@ -46,8 +46,8 @@ Simulator::Simulator(const SimOptions& options)
     camera_ = std::make_unique<VirtualCamera>(build_scene(c.scene), make_camera(options_.profile, c.settings),
                                               c.settings, history_);
     CameraServerOptions server = c.server;
-    server.width = c.settings.width;
-    server.height = c.settings.height;
+    server.width = camera_->camera().width;
+    server.height = camera_->camera().height;
     VirtualCamera* camera = camera_.get();
     server_ = std::make_unique<CameraServer>(server, [camera] { return camera->capture(); });
   }
