@@ -10,22 +10,25 @@ target_link_libraries(sfm_middlebury_tests PRIVATE scanhost_sfm_commands GTest::
 target_compile_definitions(sfm_middlebury_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
 gtest_discover_tests(sfm_middlebury_tests PROPERTIES LABELS slow TIMEOUT 300)
 
-# bench-sfm: the sparse stage against plain COLMAP on the Middlebury rings (16 images each; no
-# 80-image scan is in the reference data yet). Not part of `all`.
-add_executable(bench_sfm EXCLUDE_FROM_ALL bench_sfm.cpp)
-target_link_libraries(bench_sfm PRIVATE scanhost_sfm_commands)
+# bench-sfm: the sparse stage against plain COLMAP on an 80-image scan rendered by the simulator
+# (the issue's target) and on the Middlebury rings (16 images each). Not part of `all`.
 set(middlebury ${SCANNER_DATA_DIR}/middlebury)
-add_custom_target(bench-sfm
-  COMMAND bench_sfm ${middlebury}/templeSparseRing ${middlebury}/templeSparseRing/templeSR_ang.txt
-          ${middlebury}/templeSparseRing/templeSR_par.txt templeSparseRing
-  COMMAND bench_sfm ${middlebury}/dinoSparseRing ${middlebury}/dinoSparseRing/dinoSR_ang.txt
-          ${middlebury}/dinoSparseRing/dinoSR_par.txt dinoSparseRing
-  DEPENDS bench_sfm USES_TERMINAL
-  COMMENT "bench-sfm: scanhost's sparse stage vs plain COLMAP")
+if(TARGET scanhost_sim_camera)
+  add_executable(bench_sfm EXCLUDE_FROM_ALL bench_sfm.cpp sim_scan_writer.cpp)
+  target_link_libraries(bench_sfm PRIVATE scanhost_sfm_commands scanhost_sim_camera)
+  add_custom_target(bench-sfm
+    COMMAND bench_sfm --sim 80
+    COMMAND bench_sfm ${middlebury}/templeSparseRing ${middlebury}/templeSparseRing/templeSR_ang.txt
+            ${middlebury}/templeSparseRing/templeSR_par.txt templeSparseRing
+    COMMAND bench_sfm ${middlebury}/dinoSparseRing ${middlebury}/dinoSparseRing/dinoSR_ang.txt
+            ${middlebury}/dinoSparseRing/dinoSR_par.txt dinoSparseRing
+    DEPENDS bench_sfm USES_TERMINAL
+    COMMENT "bench-sfm: scanhost's sparse stage vs plain COLMAP")
+endif()
 
 # A scan rendered by the simulator's virtual camera; built when that library is in the tree.
 if(TARGET scanhost_sim_camera)
-  add_executable(sfm_sim_tests sim_scan_test.cpp)
+  add_executable(sfm_sim_tests sim_scan_test.cpp sim_scan_writer.cpp)
   target_link_libraries(sfm_sim_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
     GTest::gtest_main)
   target_compile_definitions(sfm_sim_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")

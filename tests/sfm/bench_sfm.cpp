@@ -3,11 +3,14 @@
 // wall time, registered images and mean reprojection error of both, and the wall-time ratio.
 //
 //   bench_sfm IMAGE_DIR ANGLE_LIST [REFERENCE_PAR_TXT] [NAME]
-// With a reference file, the turntable calibration comes from it and a calibrated run is timed
-// too (the case where the incremental mapper cannot start, as on dinoSparseRing).
+//   bench_sfm --sim SHOTS      (a scan of SHOTS images rendered by the simulator, 640x480)
+// With a reference file (the simulator's true poses for --sim), the turntable calibration comes
+// from it and a calibrated run is timed too (the case where the incremental mapper cannot
+// start, as on dinoSparseRing). Rendering is not timed.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -16,6 +19,7 @@
 #include "scan/angle_list.h"
 #include "sfm/colmap_runner.h"
 #include "sfm/commands.h"
+#include "sim_scan_writer.h"
 
 namespace {
 
@@ -76,19 +80,33 @@ void print(const std::string& prefix, const report::Metrics& m, double seconds) 
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: bench_sfm IMAGE_DIR ANGLE_LIST [REFERENCE_PAR_TXT] [NAME]\n";
+    std::cerr << "usage: bench_sfm IMAGE_DIR ANGLE_LIST [REFERENCE_PAR_TXT] [NAME]\n"
+                 "       bench_sfm --sim SHOTS\n";
     return 2;
   }
+  const bool sim = std::string(argv[1]) == "--sim";
+  const fs::path ws = fs::temp_directory_path() / ("bench-sfm-" + std::to_string(getpid()));
   try {
-    const fs::path ws = fs::temp_directory_path() / ("bench-sfm-" + std::to_string(getpid()));
     sfm::ReconstructCommand command;
-    command.input = argv[1];
-    command.angles = fs::path(argv[2]);
+    std::optional<fs::path> reference;
+    std::string name;
+    if (sim) {
+      const int shots = std::stoi(argv[2]);
+      if (shots < 3) throw std::runtime_error("--sim needs at least 3 shots");
+      command.input = ws / "scan";
+      sfm_test::write_sim_scan(command.input, shots);
+      reference = command.input / "truth_par.txt";
+      name = "sim" + std::to_string(shots);
+    } else {
+      command.input = argv[1];
+      command.angles = fs::path(argv[2]);
+      if (argc > 3) reference = fs::path(argv[3]);
+      name = argc > 4 ? argv[4] : fs::path(argv[1]).filename().string();
+    }
     command.out = ws / "ours";
     command.uncalibrated = true;
-    const std::string name = argc > 4 ? argv[4] : fs::path(argv[1]).filename().string();
     scan::ScanInput input = scan::open_input(command.input);
-    scan::apply_angles(input, scan::read_angle_list(*command.angles));
+    if (command.angles) scan::apply_angles(input, scan::read_angle_list(*command.angles));
     std::cout << "set=" << name << "\nimages=" << input.shots.size() << '\n';
 
     double plain_s = 0, ours_s = 0;
@@ -103,11 +121,11 @@ int main(int argc, char** argv) {
       std::cout << "scanhost_incremental_registered=0\n";
     }
 
-    if (argc > 3) {
+    if (reference) {
       sfm::CalibrateCommand calibrate;
       calibrate.input = command.input;
       calibrate.angles = command.angles;
-      calibrate.ground_truth = fs::path(argv[3]);
+      calibrate.ground_truth = *reference;
       calibrate.calibration = ws / "calibration.json";
       std::ostringstream out, err;
       if (sfm::run_calibrate(calibrate, out, err) != 0) throw std::runtime_error(err.str());
@@ -123,6 +141,7 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_sfm: " << e.what() << '\n';
+    fs::remove_all(ws);
     return 1;
   }
 }

@@ -1,0 +1,28 @@
+// A scan folder rendered by the simulator's virtual camera (sim/render.h), for the sfm tests and
+// bench-sfm: a vase on the textured platter in front of a still backdrop, `shots` evenly spaced
+// shots over one turn at 640x480, the camera's true intrinsics in scan.json (as a calibrated
+// camera's would be) and each shot's true pose kept for the comparison.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+#include <vector>
+
+#include "scan/scan_folder.h"
+#include "sfm/pose.h"
+
+namespace sfm_test {
+
+struct SimScan {
+  std::vector<cv::Mat> labels;     // sim::Part per pixel, per shot
+  std::vector<double> angles_deg;  // the platter's true (= commanded) angle per shot
+  std::vector<sfm::Pose> poses;    // platter frame to camera, per shot
+  scan::CameraIntrinsics camera;
+};
+
+// Writes images/NNNN.jpg, journal.jsonl and scan.json under `root`, and the true poses as
+// reference views (Middlebury's *_par.txt form) in `root`/truth_par.txt. Throws when a file fails.
+SimScan write_sim_scan(const std::filesystem::path& root, int shots);
+
+}  // namespace sfm_test
