@@ -1,5 +1,7 @@
 #include "sim/render_exposure.h"
 
+#include <tbb/parallel_for.h>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -29,6 +31,29 @@ int blur_samples(const Scene& scene, const PinholeCamera& camera, const PlatterC
   return std::clamp(n, 1, std::max(1, settings.max_blur_samples));
 }
 
+// Adds Gaussian sensor noise and quantises to 8 bits (rounding, saturating), in parallel bands
+// of rows; each band's generator is seeded from the seed and the band, so a seed repeats the
+// image exactly.
+cv::Mat noisy_8bit(const cv::Mat& colour, double sigma, uint64_t seed) {
+  constexpr int kRows = 32;
+  cv::Mat out(colour.size(), CV_8UC3);
+  const int bands = (colour.rows + kRows - 1) / kRows;
+  tbb::parallel_for(0, bands, [&](int band) {
+    const cv::Range rows(band * kRows, std::min(colour.rows, (band + 1) * kRows));
+    cv::Mat dst = out.rowRange(rows);
+    if (sigma <= 0) {
+      colour.rowRange(rows).convertTo(dst, CV_8UC3);
+      return;
+    }
+    cv::Mat noise(rows.size(), colour.cols, CV_32FC3);
+    cv::RNG rng(seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(band) + 1);
+    rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(sigma));
+    noise += colour.rowRange(rows);
+    noise.convertTo(dst, CV_8UC3);
+  });
+  return out;
+}
+
 }  // namespace
 
 double exposure_end_s(double trigger_s, const ExposureSettings& settings) {
@@ -47,24 +72,23 @@ Frame expose(const Scene& scene, const PinholeCamera& camera, const PlatterClock
   e.angle_end_deg = clock.true_angle_deg(e.end_s);
   e.samples = blur_samples(scene, camera, clock, e, settings);
 
-  cv::Mat sum(camera.height, camera.width, CV_32FC3, cv::Scalar::all(0));
-  cv::Mat object_count(camera.height, camera.width, CV_8UC1, cv::Scalar(0));
+  cv::Mat sum, object_count;
   for (int k = 0; k < e.samples; ++k) {
     // Stratified: each sub-frame at the middle of its slice of the exposure.
     const double t = e.start_s + (e.end_s - e.start_s) * (k + 0.5) / e.samples;
     const double angle = e.samples == 1 ? e.angle_mid_deg : clock.true_angle_deg(t);
     const RenderImage r = render(scene, camera, angle);
-    sum += r.colour;
-    cv::add(object_count, (r.labels == static_cast<uint8_t>(Part::kObject)) / 255, object_count);
+    const cv::Mat object = (r.labels == static_cast<uint8_t>(Part::kObject)) / 255;
+    if (k == 0) {  // the first sub-frame's buffers become the sums (a still shot copies nothing)
+      sum = r.colour;
+      object_count = object;
+    } else {
+      sum += r.colour;
+      object_count += object;
+    }
   }
-  sum /= e.samples;
-  if (settings.noise_sigma > 0) {
-    cv::Mat noise(sum.size(), CV_32FC3);
-    cv::RNG rng(noise_seed);
-    rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(settings.noise_sigma));
-    sum += noise;
-  }
-  sum.convertTo(frame.image, CV_8UC3);  // rounds and saturates
+  if (e.samples > 1) sum /= e.samples;
+  frame.image = noisy_8bit(sum, settings.noise_sigma, noise_seed);
   frame.object_mask = object_count * 2 >= e.samples;
   return frame;
 }
