@@ -49,45 +49,98 @@ TEST(ColmapArray, RoundTripOfDepthAndNormalMaps) {
   fs::remove_all(dir);
 }
 
-TEST(PatchMatch, RecoversTheDepthOfATexturedSphere) {
-  const Sphere sphere;
-  std::vector<mvs::View> views;
-  for (float angle : {0.0f, -10.0f, 10.0f}) views.push_back(dense_test::ring_view(angle, 1.5f, 160, 120, sphere));
-  const mvs::DepthNormalMap truth = dense_test::true_maps(views[0], sphere);
-  mvs::PatchMatchOptions options;
-  const mvs::DepthNormalMap result =
-      mvs::patch_match(views[0], {&views[1], &views[2]}, {1.0f, 2.0f}, options);
+struct SphereScore {
   int on_sphere = 0, measured = 0, accurate = 0, normal_ok = 0;
-  for (int y = 0; y < 120; ++y) {
-    for (int x = 0; x < 160; ++x) {
+};
+
+// Scores `result` on the pixels inside the sphere's silhouette by a window's width, where every
+// window sees only the sphere: depth within 0.5 %, normal within 15 degrees.
+SphereScore score_sphere(const mvs::DepthNormalMap& result, const mvs::DepthNormalMap& truth) {
+  SphereScore s;
+  const cv::Rect image(0, 0, truth.depth.cols, truth.depth.rows);
+  for (int y = 0; y < truth.depth.rows; ++y) {
+    for (int x = 0; x < truth.depth.cols; ++x) {
       const float d = truth.depth.at<float>(y, x);
-      // Inside the silhouette by a window's width, where every window sees only the sphere.
-      cv::Mat window = truth.depth(cv::Rect(std::max(x - 5, 0), std::max(y - 5, 0), 11, 11) &
-                                   cv::Rect(0, 0, 160, 120));
+      cv::Mat window = truth.depth(cv::Rect(x - 5, y - 5, 11, 11) & image);
       double low = 0;
       cv::minMaxLoc(window, &low);
       if (d <= 0 || low <= 0) continue;
-      ++on_sphere;
+      ++s.on_sphere;
       const float got = result.depth.at<float>(y, x);
       if (got <= 0) continue;
-      ++measured;
-      accurate += std::abs(got - d) < 0.005f * d;
+      ++s.measured;
+      s.accurate += std::abs(got - d) < 0.005f * d;
       const cv::Vec3f n = result.normal.at<cv::Vec3f>(y, x), t = truth.normal.at<cv::Vec3f>(y, x);
-      normal_ok += n.dot(t) > std::cos(15.0 * M_PI / 180);
+      s.normal_ok += n.dot(t) > std::cos(15.0 * M_PI / 180);
     }
   }
-  ASSERT_GT(on_sphere, 3000);
-  EXPECT_GT(measured, 0.9 * on_sphere);
-  EXPECT_GT(accurate, 0.9 * measured);
-  EXPECT_GT(normal_ok, 0.7 * measured);
+  return s;
+}
+
+TEST(PatchMatch, RecoversTheDepthOfATexturedSphere) {
+  const Sphere sphere;
+  std::vector<mvs::View> views;
+  for (float angle : {0.0f, -10.0f, 10.0f})
+    views.push_back(dense_test::ring_view(angle, 1.5f, 160, 120, sphere));
+  const mvs::DepthNormalMap truth = dense_test::true_maps(views[0], sphere);
+  const mvs::DepthNormalMap result =
+      mvs::patch_match(views[0], {&views[1], &views[2]}, {1.0f, 2.0f}, {});
+  const SphereScore s = score_sphere(result, truth);
+  ASSERT_GT(s.on_sphere, 3000);
+  EXPECT_GT(s.measured, 0.97 * s.on_sphere);
+  EXPECT_GT(s.accurate, 0.95 * s.measured);
+  EXPECT_GT(s.normal_ok, 0.9 * s.measured);
   // Background (black, no texture) gets no depth.
   EXPECT_EQ(result.depth.at<float>(2, 2), 0.0f);
+}
+
+// Two pyramid levels (120 px, then 240 px refined from it) are as accurate as one, and a mask
+// keeps the depths inside it.
+TEST(PatchMatch, CoarseToFineKeepsTheAccuracyAndTheMask) {
+  const Sphere sphere;
+  std::vector<mvs::View> views;
+  for (float angle : {0.0f, -10.0f, 10.0f})
+    views.push_back(dense_test::ring_view(angle, 1.5f, 240, 180, sphere));
+  const mvs::DepthNormalMap truth = dense_test::true_maps(views[0], sphere);
+  views[0].mask = cv::Mat(180, 240, CV_8U, cv::Scalar(255));
+  views[0].mask(cv::Rect(0, 0, 120, 180)).setTo(0);  // the left half is not the object
+  mvs::PatchMatchOptions options;
+  options.coarsest_size = 120;
+  const mvs::DepthNormalMap result =
+      mvs::patch_match(views[0], {&views[1], &views[2]}, {1.0f, 2.0f}, options);
+  EXPECT_EQ(cv::countNonZero(result.depth(cv::Rect(0, 0, 120, 180))), 0);
+  const SphereScore s = score_sphere(result, truth);
+  ASSERT_GT(s.on_sphere, 8000);
+  // Only the right half of the sphere is inside the mask.
+  EXPECT_GT(s.measured, 0.97 * s.on_sphere / 2);
+  EXPECT_LT(s.measured, 0.55 * s.on_sphere);
+  EXPECT_GT(s.accurate, 0.95 * s.measured);
+  EXPECT_GT(s.normal_ok, 0.9 * s.measured);
+}
+
+// The half-size view keeps each pixel centre's ray: a world point lands at (p + 0.5) / 2 - 0.5.
+TEST(HalfSize, KeepsPixelCentresOnTheirRays) {
+  const Sphere sphere;
+  mvs::View view = dense_test::ring_view(20.0f, 1.5f, 64, 48, sphere);
+  view.mask = cv::Mat(48, 64, CV_8U, cv::Scalar(0));
+  view.mask(cv::Rect(0, 0, 32, 48)).setTo(255);
+  const mvs::View half = mvs::half_size(view);
+  ASSERT_EQ(half.width(), 32);
+  ASSERT_EQ(half.height(), 24);
+  const Eigen::Vector3f world(0.1f, -0.05f, 0.2f);
+  const Eigen::Vector3f full = view.project(world), small = half.project(world);
+  EXPECT_NEAR(small.x(), (full.x() + 0.5f) / 2 - 0.5f, 1e-4f);
+  EXPECT_NEAR(small.y(), (full.y() + 0.5f) / 2 - 0.5f, 1e-4f);
+  EXPECT_NEAR(small.z(), full.z(), 1e-5f);
+  EXPECT_EQ(cv::countNonZero(half.mask), 16 * 24);
+  EXPECT_NEAR(cv::mean(half.gray)[0], cv::mean(view.gray)[0], 1e-3);
 }
 
 TEST(GeometricFilter, DropsDepthsNoOtherViewConfirms) {
   const Sphere sphere;
   std::vector<mvs::View> views;
-  for (float angle : {0.0f, 12.0f}) views.push_back(dense_test::ring_view(angle, 1.5f, 80, 60, sphere));
+  for (float angle : {0.0f, 12.0f})
+    views.push_back(dense_test::ring_view(angle, 1.5f, 80, 60, sphere));
   std::vector<mvs::DepthNormalMap> maps = {dense_test::true_maps(views[0], sphere),
                                            dense_test::true_maps(views[1], sphere)};
   const int before = cv::countNonZero(maps[0].depth);
@@ -105,7 +158,8 @@ TEST(StereoFusion, FusesTrueDepthMapsToPointsOnTheSurface) {
   if (!util::find_program("colmap")) GTEST_SKIP() << "colmap is not installed";
   const Sphere sphere;
   std::vector<mvs::View> views;
-  for (int i = 0; i < 8; ++i) views.push_back(dense_test::ring_view(45.0f * i, 1.5f, 120, 90, sphere));
+  for (int i = 0; i < 8; ++i)
+    views.push_back(dense_test::ring_view(45.0f * i, 1.5f, 120, 90, sphere));
   const fs::path root = temp_dir("fusion");
   ASSERT_TRUE(dense_test::write_workspace(views, sphere, true, root));
   for (const mvs::View& v : views) {
@@ -130,21 +184,22 @@ TEST(RunMvs, WritesMapsThatFuseOntoTheSphere) {
   if (!util::find_program("colmap")) GTEST_SKIP() << "colmap is not installed";
   const Sphere sphere;
   std::vector<mvs::View> views;
-  for (int i = 0; i < 10; ++i) views.push_back(dense_test::ring_view(36.0f * i, 1.5f, 96, 72, sphere));
+  for (int i = 0; i < 10; ++i)
+    views.push_back(dense_test::ring_view(36.0f * i, 1.5f, 96, 72, sphere));
   const fs::path root = temp_dir("runmvs");
   ASSERT_TRUE(dense_test::write_workspace(views, sphere, false, root));
   std::vector<std::string> lines;
   mvs::MvsOptions options;
   options.patch_match.iterations = 3;
-  const auto summary = mvs::run_mvs(root, options, [&](const std::string& l) { lines.push_back(l); });
+  const auto summary =
+      mvs::run_mvs(root, options, [&](const std::string& l) { lines.push_back(l); });
   EXPECT_EQ(summary.views, 10u);
   EXPECT_EQ(lines.size(), 12u);  // a line per view, the geometric pass and the tie points
   ASSERT_TRUE(fs::exists(root / "stereo/depth_maps" / (views[0].name + ".geometric.bin")));
   // 3 pixels per point, not COLMAP's 5: these views are tiny and see each spot 2 or 3 times.
-  const auto run = util::run_process({"colmap", "stereo_fusion", "--workspace_path", root.string(),
-                                      "--input_type", "geometric", "--output_path",
-                                      (root / "fused.ply").string(),
-                                      "--StereoFusion.min_num_pixels", "3"});
+  const auto run = util::run_process(
+      {"colmap", "stereo_fusion", "--workspace_path", root.string(), "--input_type", "geometric",
+       "--output_path", (root / "fused.ply").string(), "--StereoFusion.min_num_pixels", "3"});
   ASSERT_TRUE(run && run->exit_code == 0) << (run ? run->output : "");
   const cloud::PointCloud fused = cloud::read_ply_cloud(root / "fused.ply");
   ASSERT_GT(fused.size(), 300u);

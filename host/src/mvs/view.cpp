@@ -15,6 +15,29 @@ Eigen::Vector3f View::project(const Eigen::Vector3f& world) const {
   return {c.x() / c.z(), c.y() / c.z(), c.z()};
 }
 
+View half_size(const View& view) {
+  View out;
+  out.name = view.name;
+  out.R = view.R;
+  out.t = view.t;
+  out.point_ids = view.point_ids;
+  const cv::Size size((view.width() + 1) / 2, (view.height() + 1) / 2);
+  cv::resize(view.gray, out.gray, size, 0, 0, cv::INTER_AREA);
+  if (!view.mask.empty()) {
+    cv::Mat coarse;
+    cv::resize(view.mask, coarse, size, 0, 0, cv::INTER_AREA);
+    out.mask = coarse > 127;
+  }
+  const float sx = float(size.width) / float(view.width());
+  const float sy = float(size.height) / float(view.height());
+  out.K = view.K;
+  out.K.row(0) *= sx;
+  out.K.row(1) *= sy;
+  out.K(0, 2) = (view.K(0, 2) + 0.5f) * sx - 0.5f;
+  out.K(1, 2) = (view.K(1, 2) + 0.5f) * sy - 0.5f;
+  return out;
+}
+
 namespace {
 
 Eigen::Matrix3f pinhole(const sfm::Camera& camera) {

@@ -13,12 +13,12 @@
 namespace mvs {
 
 struct View {
-  std::string name;     // as in the model, relative to images/
-  Eigen::Matrix3f K;    // pinhole intrinsics, pixels
-  Eigen::Matrix3f R;    // world to camera
-  Eigen::Vector3f t;    // world to camera
-  cv::Mat gray;         // CV_32F, 0..1
-  cv::Mat mask;         // CV_8U, 0 background; empty: every pixel is object
+  std::string name;                 // as in the model, relative to images/
+  Eigen::Matrix3f K;                // pinhole intrinsics, pixels
+  Eigen::Matrix3f R;                // world to camera
+  Eigen::Vector3f t;                // world to camera
+  cv::Mat gray;                     // CV_32F, 0..1
+  cv::Mat mask;                     // CV_8U, 0 background; empty: every pixel is object
   std::vector<uint64_t> point_ids;  // sparse points observed in this view
 
   int width() const { return gray.cols; }
@@ -31,9 +31,14 @@ struct View {
 struct Workspace {
   std::filesystem::path root;  // the dense folder
   std::vector<View> views;
-  std::vector<Eigen::Vector3f> points;  // sparse points, indexed by point_index
+  std::vector<Eigen::Vector3f> points;             // sparse points, indexed by point_index
   std::vector<std::vector<uint32_t>> point_views;  // views observing each point
 };
+
+// The view at half the size (area-averaged grey, mask kept where most of a 2x2 block is object),
+// with K moved so that pixel centres (integer coordinates here) keep their rays. For the coarse
+// levels of the PatchMatch.
+View half_size(const View& view);
 
 // Reads <root>/sparse and <root>/images, and masks from <root>/masks/<name> when that folder
 // exists (non-zero: object). Throws std::runtime_error naming what is missing or unreadable.
