@@ -46,9 +46,11 @@ std::string table(const report::Metrics& m) {
   return text.str();
 }
 
-// DISABLED: the mapper's multi-threaded runs are not repeatable, and on 2026-12-13 the CI run
-// measured a 0.552° rotation error against the issue's 0.5° (its author had measured 0.42°).
-// Open bug of issue 6: make the stage deterministic (threads, seeds) and meet the bound reliably.
+// DISABLED: not repeatable, and the error sits at the issue's 0.5° bound: CI measured 0.552°,
+// its author 0.42°; with --threads 1 (2026-12-13) 0.599° (fail) then a pass. Threads are not
+// the cause: COLMAP 3.8 seeds --random_seed into the main thread's generator only, and every
+// worker thread (verification, the mapper's controller) seeds its own thread_local one from the
+// clock. Open bug of issue 6: meet the bound with a margin (accuracy), since runs will differ.
 TEST(Middlebury, DISABLED_TempleUncalibratedThenCalibratedFromItsOwnRun) {
   SFM_REQUIRE_COLMAP();
   const Set temple = middlebury_set("templeSparseRing", "templeSR");
@@ -83,24 +85,32 @@ TEST(Middlebury, DISABLED_TempleUncalibratedThenCalibratedFromItsOwnRun) {
   expect_close_to_reference(second.metrics);
 }
 
+// The calibration is stored beside the machine profile, and found there by the next scan.
 TEST(Middlebury, DinoCalibratedFromItsReferencePoses) {
   SFM_REQUIRE_COLMAP();
   const Set dino = middlebury_set("dinoSparseRing", "dinoSR");
   SFM_REQUIRE_DATA(dino.images);
   sfm_test::TempDir dir("sfm-dino");
+  const fs::path profile = dir.path() / "machine.toml";
+  fs::copy_file(sfm::default_profile(), profile);
 
   sfm::CalibrateCommand calibrate;
   calibrate.input = dino.images;
   calibrate.angles = dino.angles;
   calibrate.ground_truth = dino.reference;
-  calibrate.calibration = dir.path() / "turntable-calibration.json";
+  calibrate.profile = profile;
   std::ostringstream out, err;
   ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
+  const fs::path stored = dir.path() / "machine.calibration.json";
+  EXPECT_TRUE(fs::is_regular_file(stored)) << out.str();
 
   sfm::ReconstructCommand command = command_for(dino, dir.path() / "reconstruction");
-  command.calibration = *calibrate.calibration;
+  command.profile = profile;
   std::ostringstream progress;
   const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
+  EXPECT_NE(progress.str().find("using turntable calibration " + stored.string()),
+            std::string::npos)
+      << progress.str();
   EXPECT_EQ(stage.metrics.mode, "calibrated");
   EXPECT_EQ(stage.metrics.registered, 16) << table(stage.metrics);
   EXPECT_GT(stage.metrics.points, 100u);

@@ -27,7 +27,6 @@ TEST(SimScan, RenderedTurnRegistersEveryShot) {
   command.input = dir.path();
   command.uncalibrated = true;
   command.ground_truth = dir.path() / "truth_par.txt";
-  command.threads = 1;  // repeatable (see middlebury_test.cpp)
   std::ostringstream progress;
   const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
   const report::Metrics& m = stage.metrics;
