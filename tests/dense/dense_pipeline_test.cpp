@@ -51,6 +51,69 @@ void write_true_model(const fs::path& par, const fs::path& workspace) {
   ASSERT_TRUE(run && run->exit_code == 0);
 }
 
+// The dense stage on templeSparseRing posed from templeSR_par.txt into `ws`, small and quick for
+// the test (the scanner's default is 640 px, 4 sources, 5 sweeps).
+mvs::DenseResult run_temple(const fs::path& ws, bool mesh) {
+  const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
+  write_true_model(data / "templeSR_par.txt", ws);
+  mvs::DenseOptions options;
+  options.workspace = ws;
+  options.image_dir = data;
+  options.max_image_size = 240;
+  options.mvs.selection.max_sources = 2;
+  options.mvs.patch_match.iterations = 3;
+  options.fusion_min_pixels = 3;
+  options.colmap_cuda = false;
+  options.mesh = mesh;
+  return mvs::run_dense(options, nullptr);
+}
+
+// Share of `cloud` inside the bounding box in the data set's README.txt.
+double share_in_true_box(const cloud::PointCloud& cloud) {
+  const Eigen::Vector3f low(-0.073568f, 0.021728f, -0.012445f),
+      high(0.028855f, 0.181892f, 0.062736f);
+  size_t inside = 0;
+  for (const auto& p : cloud.points) {
+    inside += (p.array() >= low.array()).all() && (p.array() <= high.array()).all();
+  }
+  return double(inside) / double(std::max<size_t>(cloud.size(), 1));
+}
+
+// Skips the calling test without the data set or colmap.
+#define TEMPLE_REQUIREMENTS()                                                         \
+  do {                                                                                \
+    const fs::path par =                                                              \
+        fs::path(SCANNER_DATA_DIR) / "middlebury/templeSparseRing/templeSR_par.txt";  \
+    if (!fs::exists(par)) GTEST_SKIP() << "reference data missing: " << par.string(); \
+    if (!util::find_program("colmap")) GTEST_SKIP() << "colmap is not installed";     \
+  } while (0)
+
+// The whole stage end to end: cloud.ply with normals and the right colours, the cleanup steps,
+// metrics.json; and the share inside the true box no worse than measured (see below).
+TEST(DenseStage, TempleSparseRingGivesAColouredCloudAndMetrics) {
+  TEMPLE_REQUIREMENTS();
+  const fs::path ws = temp_dir("temple");
+  const mvs::DenseResult result = run_temple(ws, false);
+  EXPECT_EQ(result.engine, "cpu-patchmatch");
+  EXPECT_EQ(result.mvs.views, 16u);
+  const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
+  ASSERT_TRUE(cloud.has_normals() && cloud.has_colors());
+  ASSERT_GT(cloud.size(), 2000u);
+  // The plaster is light on a black backdrop: colours taken from the right pixels are light.
+  double grey = 0;
+  for (const cloud::Color& c : cloud.colors) grey += (c[0] + c[1] + c[2]) / 3.0;
+  EXPECT_GT(grey / double(cloud.size()), 60.0);
+  EXPECT_GE(share_in_true_box(cloud), 0.85);  // measured 0.909; the 0.99 is below
+  ASSERT_EQ(result.clean.steps.size(), 2u);
+  EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
+  mvs::add_dense_metrics(result, ws / "metrics.json");
+  std::ifstream in(ws / "metrics.json");
+  const nlohmann::json metrics = nlohmann::json::parse(in);
+  EXPECT_EQ(metrics["dense"]["cleanup"][1]["points_after"], cloud.size());
+  EXPECT_GE(metrics["dense"]["stages"].size(), 5u);
+  fs::remove_all(ws);
+}
+
 // DISABLED: 90.9 % of the cleaned cloud (5229 points) lies in the box at the 240 px this test can
 // afford, short of the 99 %. Where the rest comes from (projected into the views): the
 // dark grey support behind the temple's base, a real surface that the views agree on, joined to
@@ -60,50 +123,11 @@ void write_true_model(const fs::path& par, const fs::path& workspace) {
 // data set lacks (the scanner makes them against its empty-platter photo). Run it with
 // --gtest_also_run_disabled_tests.
 TEST(DenseStage, DISABLED_TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
-  const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
-  if (!fs::exists(data / "templeSR_par.txt")) {
-    GTEST_SKIP() << "reference data missing: " << data.string();
-  }
-  if (!util::find_program("colmap")) GTEST_SKIP() << "colmap is not installed";
-  const fs::path ws = temp_dir("temple");
-  write_true_model(data / "templeSR_par.txt", ws);
-  mvs::DenseOptions options;
-  options.workspace = ws;
-  options.image_dir = data;
-  // Small and quick for the test (the scanner's default is 640 px, 4 sources, 5 sweeps).
-  options.max_image_size = 240;
-  options.mvs.selection.max_sources = 2;
-  options.mvs.patch_match.iterations = 3;
-  options.fusion_min_pixels = 3;
-  options.colmap_cuda = false;
-  options.mesh = true;
-  std::vector<std::string> lines;
-  const mvs::DenseResult result =
-      mvs::run_dense(options, [&](const std::string& line) { lines.push_back(line); });
-  EXPECT_EQ(result.engine, "cpu-patchmatch");
-  EXPECT_EQ(result.mvs.views, 16u);
+  TEMPLE_REQUIREMENTS();
+  const fs::path ws = temp_dir("temple-box");
+  const mvs::DenseResult result = run_temple(ws, true);
   ASSERT_TRUE(result.mesh && fs::exists(*result.mesh));
-  const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
-  ASSERT_TRUE(cloud.has_normals() && cloud.has_colors());
-  ASSERT_GT(cloud.size(), 2000u);
-  // The bounding box in the data set's README.txt.
-  const Eigen::Vector3f low(-0.073568f, 0.021728f, -0.012445f), high(0.028855f, 0.181892f, 0.062736f);
-  size_t inside = 0;
-  for (const auto& p : cloud.points) {
-    inside += (p.array() >= low.array()).all() && (p.array() <= high.array()).all();
-  }
-  EXPECT_GE(double(inside), 0.99 * double(cloud.size())) << inside << " of " << cloud.size();
-  // The plaster is light on a black backdrop: colours taken from the right pixels are light.
-  double grey = 0;
-  for (const cloud::Color& c : cloud.colors) grey += (c[0] + c[1] + c[2]) / 3.0;
-  EXPECT_GT(grey / double(cloud.size()), 60.0);
-  ASSERT_EQ(result.clean.steps.size(), 2u);
-  EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
-  mvs::add_dense_metrics(result, ws / "metrics.json");
-  std::ifstream in(ws / "metrics.json");
-  const nlohmann::json metrics = nlohmann::json::parse(in);
-  EXPECT_EQ(metrics["dense"]["cleanup"][1]["points_after"], cloud.size());
-  EXPECT_GE(metrics["dense"]["stages"].size(), 4u);
+  EXPECT_GE(share_in_true_box(cloud::read_ply_cloud(ws / "cloud.ply")), 0.99);
   fs::remove_all(ws);
 }
 
