@@ -1,6 +1,7 @@
-// bench-dense: the CPU MVS per view at 1280x960 (the dense stage works at level 1, 640x480), and
-// DBSCAN and SOR on a 1,000,000-point cloud against PCL's EuclideanClusterExtraction and
-// StatisticalOutlierRemoval, in the same run. Prints name=value lines.
+// bench-dense: the CPU MVS per view at 1280x960 (`bench_dense mvs-small`: 320x240), coarse to
+// fine against one level, wall and CPU time; and DBSCAN and SOR on a 1,000,000-point cloud
+// against PCL's EuclideanClusterExtraction and StatisticalOutlierRemoval, in the same run.
+// Prints name=value lines.
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -10,6 +11,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <random>
 
 #include "cloud/dbscan.h"
@@ -26,31 +28,26 @@ double seconds(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// A view downsampled by 2 (pixel-centre aware), as image_undistorter --max_image_size does.
-mvs::View half(const mvs::View& view) {
-  mvs::View out = view;
-  cv::resize(view.gray, out.gray, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
-  out.K.row(0) *= 0.5f;
-  out.K.row(1) *= 0.5f;
-  out.K(0, 2) = (view.K(0, 2) + 0.5f) * 0.5f - 0.5f;
-  out.K(1, 2) = (view.K(1, 2) + 0.5f) * 0.5f - 0.5f;
-  return out;
+// Process CPU seconds over all threads: on this shared, loaded machine wall time says more about
+// the other jobs than about the code.
+double cpu_seconds() {
+  return double(std::clock()) / CLOCKS_PER_SEC;
 }
 
-void bench_mvs() {
-  const dense_test::Sphere sphere;
-  std::vector<mvs::View> views;
-  for (float a : {0.0f, -12.0f, 12.0f, -24.0f, 24.0f}) {
-    views.push_back(dense_test::ring_view(a, 1.5f, 1280, 960, sphere));
-  }
+struct MvsRun {
+  double wall = 0, cpu = 0, accurate = 0;
+};
+
+// PatchMatch of views[0] against the others, timed, and its share of object pixels within 0.5 %.
+MvsRun time_patch_match(const std::vector<mvs::View>& views, const mvs::DepthNormalMap& truth,
+                        const mvs::PatchMatchOptions& options) {
+  std::vector<const mvs::View*> sources;
+  for (size_t i = 1; i < views.size(); ++i) sources.push_back(&views[i]);
   mvs::DepthNormalMap result;
-  std::vector<mvs::View> level1;
-  const double t = seconds([&] {
-    for (const auto& v : views) level1.push_back(half(v));
-    result = mvs::patch_match(level1[0], {&level1[1], &level1[2], &level1[3], &level1[4]},
-                              {1.0f, 2.0f}, mvs::PatchMatchOptions{});
-  });
-  const mvs::DepthNormalMap truth = dense_test::true_maps(level1[0], sphere);
+  MvsRun run;
+  const double cpu = cpu_seconds();
+  run.wall = seconds([&] { result = mvs::patch_match(views[0], sources, {1.0f, 2.0f}, options); });
+  run.cpu = cpu_seconds() - cpu;
   int object = 0, good = 0;
   for (int y = 0; y < truth.depth.rows; ++y) {
     for (int x = 0; x < truth.depth.cols; ++x) {
@@ -59,15 +56,47 @@ void bench_mvs() {
       good += d > 0 && got > 0 && std::abs(got - d) < 0.005f * d;
     }
   }
-  std::printf("mvs_image=1280x960\nmvs_level=1 (640x480)\nmvs_sources=4\n");
-  std::printf("mvs_object_share=%.3f\n", double(object) / double(truth.depth.total()));
-  std::printf("mvs_seconds_per_view=%.2f\nmvs_target_seconds_per_view=5\n", t);
-  std::printf("mvs_depth_within_0.5pct=%.3f\n", double(good) / double(std::max(object, 1)));
-  // COLMAP's own PatchMatch is the only baseline, and it runs only on CUDA.
-  std::printf("mvs_baseline=%s\n", mvs::colmap_has_cuda("colmap")
-                                        ? "colmap patch_match_stereo present (not timed here)"
-                                        : "none (this COLMAP has no CUDA: no patch_match_stereo)");
-  std::printf("dense_80_view_sim_scan=skipped (the simulator's scan is not in the tree yet)\n");
+  run.accurate = double(good) / double(std::max(object, 1));
+  return run;
+}
+
+// The PatchMatch on a synthetic 5-view ring at width x height: the default coarse-to-fine run
+// against one level with the previous schedule (5 sweeps at full size), in the same run.
+void bench_mvs(int width, int height) {
+  const dense_test::Sphere sphere;
+  std::vector<mvs::View> views;
+  for (float a : {0.0f, -12.0f, 12.0f, -24.0f, 24.0f}) {
+    views.push_back(dense_test::ring_view(a, 1.5f, width, height, sphere));
+  }
+  const mvs::DepthNormalMap truth = dense_test::true_maps(views[0], sphere);
+  double load[3] = {0, 0, 0};
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = -1;
+    std::fclose(f);
+  }
+  std::printf("mvs_image=%dx%d\nmvs_sources=%zu\nload_average=%.2f %.2f %.2f\n", width, height,
+              views.size() - 1, load[0], load[1], load[2]);
+  std::printf("mvs_object_share=%.3f\n",
+              double(cv::countNonZero(truth.depth)) / double(truth.depth.total()));
+  const MvsRun run = time_patch_match(views, truth, mvs::PatchMatchOptions{});
+  mvs::PatchMatchOptions single;
+  single.coarsest_size = 0;
+  single.iterations = 5;
+  const MvsRun base = time_patch_match(views, truth, single);
+  std::printf("mvs_seconds_per_view=%.2f\nmvs_cpu_seconds_per_view=%.2f\n", run.wall, run.cpu);
+  // What 2 idle cores would take: this machine is shared, and its load inflates wall time.
+  std::printf("mvs_idle_2_core_seconds_per_view=%.2f\nmvs_target_seconds_per_view=5\n",
+              run.cpu / 2);
+  std::printf("mvs_depth_within_0.5pct=%.3f\n", run.accurate);
+  std::printf("mvs_single_level_seconds_per_view=%.2f\nmvs_single_level_cpu_seconds=%.2f\n",
+              base.wall, base.cpu);
+  std::printf("mvs_single_level_depth_within_0.5pct=%.3f\n", base.accurate);
+  std::printf("mvs_cpu_speedup_vs_single_level=%.2f\n", base.cpu / run.cpu);
+  // COLMAP's own PatchMatch runs only on CUDA.
+  std::printf("mvs_colmap=%s\n", mvs::colmap_has_cuda("colmap")
+                                     ? "colmap patch_match_stereo present (not timed here)"
+                                     : "none (this COLMAP has no CUDA: no patch_match_stereo)");
+  std::printf("dense_80_view_sim_scan=skipped (not timed by bench-dense)\n");
 }
 
 std::vector<Eigen::Vector3f> million_points() {
@@ -152,7 +181,8 @@ void bench_cloud() {
 
 int main(int argc, char** argv) {
   const std::string only = argc > 1 ? argv[1] : "";
-  if (only.empty() || only == "mvs") bench_mvs();
+  if (only.empty() || only == "mvs") bench_mvs(1280, 960);
+  if (only == "mvs-small") bench_mvs(320, 240);
   if (only.empty() || only == "cloud") bench_cloud();
   return 0;
 }
