@@ -1,8 +1,13 @@
 # Dense reconstruction and cloud cleanup: DBSCAN, SOR, PLY, COLMAP depth maps, PatchMatch MVS,
 # stereo_fusion, the templeSparseRing and simulator scans; and bench-dense.
-add_executable(dense_cloud_tests cloud_test.cpp ply_test.cpp)
+add_executable(dense_cloud_tests cloud_test.cpp ply_test.cpp platter_test.cpp)
 target_link_libraries(dense_cloud_tests PRIVATE scanhost_cloud GTest::gtest_main)
 gtest_discover_tests(dense_cloud_tests)
+
+# The cloud against a ground-truth mesh (report/cloud_accuracy.h, ground_truth_cloud.h).
+add_executable(dense_accuracy_tests cloud_accuracy_test.cpp)
+target_link_libraries(dense_accuracy_tests PRIVATE scanhost_report GTest::gtest_main)
+gtest_discover_tests(dense_accuracy_tests)
 
 add_library(dense_synthetic STATIC synthetic_scene.cpp)
 target_link_libraries(dense_synthetic PUBLIC scanhost_mvs)
@@ -14,6 +19,20 @@ add_executable(dense_pipeline_tests dense_pipeline_test.cpp)
 target_link_libraries(dense_pipeline_tests PRIVATE scanhost_mvs GTest::gtest_main)
 target_compile_definitions(dense_pipeline_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
 gtest_discover_tests(dense_pipeline_tests PROPERTIES LABELS slow TIMEOUT 600)
+
+# The issue's F-score test on the simulator's bunny; needs the simulator's renderer.
+if(TARGET scanhost_sim_camera)
+  add_executable(dense_bunny_tests bunny_scan_test.cpp ../sfm/sim_scan_writer.cpp)
+  target_include_directories(dense_bunny_tests PRIVATE ../sfm)
+  target_link_libraries(dense_bunny_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
+    GTest::gtest_main)
+  target_compile_definitions(dense_bunny_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+  gtest_discover_tests(dense_bunny_tests PROPERTIES LABELS slow TIMEOUT 600)
+else()
+  add_test(NAME dense_bunny_skipped COMMAND ${CMAKE_COMMAND} -E echo
+    "SKIP: the simulator's renderer (library scanhost_sim_camera) is not in this build")
+  set_tests_properties(dense_bunny_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+endif()
 
 # bench-dense: build it in a Release tree (cmake -DCMAKE_BUILD_TYPE=Release) for figures that
 # mean anything. Not part of `all`.

@@ -6,15 +6,23 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "sim/ground_truth.h"
 #include "sim/render.h"
 #include "sim/scene.h"
 
 namespace sfm_test {
 
-SimScan write_sim_scan(const std::filesystem::path& root, int shots) {
+SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& scan_options) {
+  const int shots = scan_options.shots;
   sim::SceneOptions options;
-  options.objects = {sim::PlacedObject{sim::ObjectKind::kVase, {0, 0}, 0}};
+  options.objects = {sim::PlacedObject{scan_options.object, {0, 0}, 0}};
+  options.bunny_ply = scan_options.bunny_ply;
   const sim::Scene scene = sim::build_scene(options);
+  const std::filesystem::path truth_dir = root / "groundtruth";
+  if (scan_options.ground_truth) {
+    std::filesystem::create_directories(truth_dir / "cameras");
+    sim::write_object_mesh(scene, truth_dir / "object.ply");
+  }
   sim::PinholeCamera camera = sim::PinholeCamera().resized(640, 480);
   camera.world_from_camera = sim::turntable_camera_pose(480, 160, 70);
   std::filesystem::create_directories(root / "images");
@@ -39,6 +47,13 @@ SimScan write_sim_scan(const std::filesystem::path& root, int shots) {
     }
     journal << nlohmann::json{{"index", i}, {"file", name}, {"commanded_deg", angle}}.dump()
             << '\n';
+    if (scan_options.ground_truth) {
+      sim::Exposure still;
+      still.angle_start_deg = still.angle_mid_deg = still.angle_end_deg = angle;
+      char record[32];
+      std::snprintf(record, sizeof record, "%04d.json", i);
+      sim::write_json_file(sim::ground_truth_json(camera, still), truth_dir / "cameras" / record);
+    }
     const Eigen::Isometry3d pose = sim::camera_from_platter(camera, angle);
     scan.labels.push_back(image.labels);
     scan.angles_deg.push_back(angle);

@@ -11,6 +11,7 @@
 
 #include "scan/scan_folder.h"
 #include "sfm/pose.h"
+#include "sim/scene.h"
 
 namespace sfm_test {
 
@@ -21,8 +22,22 @@ struct SimScan {
   scan::CameraIntrinsics camera;
 };
 
+struct SimScanOptions {
+  int shots = 24;
+  sim::ObjectKind object = sim::ObjectKind::kVase;
+  std::filesystem::path bunny_ply;  // needed for the bunny
+  // Also groundtruth/object.ply and groundtruth/cameras/NNNN.json, as `scanhost scan --sim`
+  // writes them (static shots: the platter's angle is the commanded one).
+  bool ground_truth = false;
+};
+
 // Writes images/NNNN.jpg, journal.jsonl and scan.json under `root`, and the true poses as
 // reference views (Middlebury's *_par.txt form) in `root`/truth_par.txt. Throws when a file fails.
-SimScan write_sim_scan(const std::filesystem::path& root, int shots);
+SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& options);
+inline SimScan write_sim_scan(const std::filesystem::path& root, int shots) {
+  SimScanOptions options;
+  options.shots = shots;
+  return write_sim_scan(root, options);
+}
 
 }  // namespace sfm_test

@@ -9,9 +9,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 
 #include "cloud/ply.h"
 #include "sfm/colmap_model.h"
+#include "sfm/ring_fit.h"
 #include "util/process.h"
 
 namespace mvs {
@@ -21,6 +23,25 @@ namespace {
 
 double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The turntable axis, pointing to the cameras' side (they look down on the platter, which is seen
+// only from above): the normal of the camera ring, signed against the mean viewing direction.
+// Nothing when the registered cameras do not span a ring.
+std::optional<Eigen::Vector3f> platter_up(const sfm::Model& model) {
+  std::vector<Eigen::Vector3d> centres;
+  Eigen::Vector3d forward = Eigen::Vector3d::Zero();
+  for (const auto& [id, image] : model.images) {
+    centres.push_back(image.center());
+    forward += image.rotation.conjugate() * Eigen::Vector3d::UnitZ();
+  }
+  if (centres.size() < 3) return std::nullopt;
+  try {
+    const Eigen::Vector3d axis = sfm::fit_ring(centres).axis;
+    return (forward.dot(axis) > 0 ? -axis : axis).cast<float>();
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
 }
 
 // Undistorts the SfM masks exactly as the images: image_undistorter run on links named as the
@@ -117,8 +138,9 @@ DenseResult run_dense(const DenseOptions& o, const Progress& progress) {
     throw std::runtime_error("image folder " + o.image_dir.string() + " does not exist");
   }
   sfm::ColmapRunner colmap(o.workspace / "logs", progress, o.colmap);
+  const sfm::Model model = sfm::read_binary_model(sparse);
   std::vector<std::string> names;
-  for (const auto& [id, image] : sfm::read_binary_model(sparse).images) names.push_back(image.name);
+  for (const auto& [id, image] : model.images) names.push_back(image.name);
   fs::remove_all(dense);
   colmap.run("dense_undistort", "image_undistorter",
              {"--image_path", o.image_dir.string(), "--input_path", sparse.string(),
@@ -154,7 +176,15 @@ DenseResult run_dense(const DenseOptions& o, const Progress& progress) {
                              " is empty): the depth maps do not agree between views");
   }
   const auto clean_start = std::chrono::steady_clock::now();
-  const cloud::PointCloud cleaned = cloud::clean(raw, o.clean, &result.clean);
+  std::optional<cloud::CleanStep> platter;
+  const cloud::PointCloud cleaned = [&] {
+    const std::optional<Eigen::Vector3f> up = o.remove_platter ? platter_up(model) : std::nullopt;
+    if (!up) return cloud::clean(raw, o.clean, &result.clean);
+    platter.emplace();
+    return cloud::clean(cloud::remove_platter(raw, *up, o.platter, &*platter), o.clean,
+                        &result.clean);
+  }();
+  if (platter) result.clean.steps.insert(result.clean.steps.begin(), *platter);
   own.push_back({"dense_cleanup", since(clean_start), {}});
   result.cloud = o.workspace / "cloud.ply";
   cloud::write_ply(cleaned, result.cloud);

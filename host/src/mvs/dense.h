@@ -1,8 +1,9 @@
 // `scanhost reconstruct`, dense part: from the sparse model in <workspace>/sparse to the cleaned,
 // coloured cloud <workspace>/cloud.ply. Stages: colmap image_undistorter (images and masks) into
 // <workspace>/dense; depth and normal maps by COLMAP's patch_match_stereo when it was built with
-// CUDA, else by the project's CPU PatchMatch (mvs::run_mvs); colmap stereo_fusion; DBSCAN, SOR and
-// radius cleanup (cloud::clean); optionally colmap poisson_mesher to <workspace>/mesh.ply.
+// CUDA, else by the project's CPU PatchMatch (mvs::run_mvs); colmap stereo_fusion; the platter cut
+// (optional); DBSCAN, SOR and radius cleanup (cloud::clean); optionally colmap poisson_mesher to
+// <workspace>/mesh.ply.
 #pragma once
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "cloud/clean.h"
+#include "cloud/platter.h"
 #include "mvs/mvs.h"
 #include "sfm/colmap_runner.h"
 
@@ -21,6 +23,10 @@ struct DenseOptions {
   std::filesystem::path image_dir;  // the images the sparse model names
   int max_image_size = 640;         // longest side of the dense images (0: as captured)
   MvsOptions mvs;
+  // Cut the turntable's platter (cloud/platter.h) before the cleanup; the axis and the cameras'
+  // side come from the sparse model's camera ring. Off for data sets shot without a platter.
+  bool remove_platter = false;
+  cloud::PlatterOptions platter;
   cloud::CleanOptions clean;
   int fusion_min_pixels = 5;       // stereo_fusion's min_num_pixels (COLMAP's default)
   bool mesh = false;

@@ -17,9 +17,13 @@ target_include_directories(scanhost_sfm PUBLIC ${SCANHOST_SRC} ${OpenCV_INCLUDE_
 target_link_libraries(scanhost_sfm PUBLIC scanhost_scan scanhost_util Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE SQLite::SQLite3)
 
-add_library(scanhost_report STATIC ../report/metrics.cpp)
+# The figures a photogrammetrist reports: the sparse stage's, and the dense cloud's against a
+# simulated scan's ground-truth mesh.
+add_library(scanhost_report STATIC ../report/metrics.cpp ../report/mesh_distance.cpp
+  ../report/cloud_accuracy.cpp ../report/ground_truth_cloud.cpp)
 target_include_directories(scanhost_report PUBLIC ${SCANHOST_SRC})
-target_link_libraries(scanhost_report PUBLIC scanhost_sfm PRIVATE fmt::fmt)
+target_link_libraries(scanhost_report PUBLIC scanhost_sfm scanhost_cloud
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
 find_package(CLI11 CONFIG REQUIRED)
 add_library(scanhost_sfm_commands STATIC commands.cpp command_line.cpp)

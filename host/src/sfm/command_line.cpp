@@ -55,6 +55,8 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
   sub->add_option("--colmap", command->colmap, "COLMAP program");
   sub->add_flag("!--sparse-only", command->dense, "Stop after the sparse model (no dense cloud)");
   sub->add_flag("--mesh", command->mesh, "Also a Poisson mesh (mesh.ply) from the cleaned cloud");
+  sub->add_flag("!--keep-platter", command->remove_platter,
+                "Keep the turntable's platter in a scan's cloud (it is cut by default)");
   sub->add_option("--dense-size", command->dense_image_size,
                   "Longest side of the images for dense stereo (0: as captured)")
       ->check(CLI::Range(0, 100000));

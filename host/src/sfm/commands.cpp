@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "mvs/dense.h"
+#include "report/ground_truth_cloud.h"
 #include "report/metrics.h"
 #include "scan/angle_list.h"
 #include "sfm/ground_truth.h"
@@ -211,6 +212,7 @@ mvs::DenseResult run_dense_stage(const SparseStage& stage, const ReconstructComm
   options.image_dir = stage.input.image_dir;
   options.max_image_size = command.dense_image_size;
   options.mesh = command.mesh;
+  options.remove_platter = stage.input.is_scan_folder && command.remove_platter;
   options.clean.dbscan_options.eps = command.dbscan_eps;
   options.clean.dbscan_options.min_points = command.dbscan_min_points;
   options.colmap = command.colmap;
@@ -236,6 +238,16 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
     }
     out << fmt::format(" in {:.1f} s\ncloud: {}\n", dense.seconds, dense.cloud.string());
     if (dense.mesh) out << "mesh: " << dense.mesh->string() << '\n';
+    if (stage.input.is_scan_folder) {
+      // A simulated scan knows its object: how close the cloud came, in the platter frame.
+      if (const auto truth = report::read_scan_ground_truth(stage.input.root)) {
+        const report::GroundTruthReport judged =
+            report::measure_against_ground_truth(dense.cloud, stage.result.model, *truth);
+        report::add_ground_truth_metrics(judged, stage.workspace / "metrics.json");
+        out << "\nagainst the ground truth (groundtruth/object.ply)\n";
+        report::print_ground_truth(judged, out);
+      }
+    }
     return 0;
   } catch (const std::exception& e) {
     err << "scanhost reconstruct: " << e.what() << '\n';

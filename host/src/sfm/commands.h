@@ -35,6 +35,7 @@ struct ReconstructCommand {
   // The dense stage (mvs::run_dense) after the sparse one.
   bool dense = true;
   bool mesh = false;             // also a Poisson mesh
+  bool remove_platter = true;    // cut the platter from a scan folder's cloud (--keep-platter)
   int dense_image_size = 640;    // longest side of the dense images (0: as captured)
   float dbscan_eps = 0;          // 0: automatic, from the k-distance curve
   size_t dbscan_min_points = 10;

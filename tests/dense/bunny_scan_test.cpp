@@ -1,0 +1,61 @@
+// The dense accuracy test: the simulator's textured bunny, a ring of 36 still shots at
+// 640x480 (tests/sfm/sim_scan_writer.h, with groundtruth/ as `scanhost scan --sim` writes it),
+// reconstructed by `scanhost reconstruct` (sparse, dense, cleanup) and judged against the true
+// mesh in the platter frame: F-score at τ = 1 % of the bounding-box diagonal >= 0.8, and no
+// background left after DBSCAN. The scan is calibrated from the true ring (as `scanhost calibrate`
+// once per machine, then every scan is posed from its commanded angles): this judges the dense
+// stage, not the uncalibrated mapper's ~1° angle errors (tests/sfm/sim_scan_test.cpp).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "sfm/commands.h"
+#include "sim_scan_writer.h"
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kShots = 36;
+
+TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
+  SFM_REQUIRE_COLMAP();
+  const fs::path bunny = fs::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+  if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
+  // Left in place after the run for inspection (cloud.ply, metrics.json); replaced by the next.
+  const fs::path scan = fs::temp_directory_path() / "dense-bunny-scan";
+  fs::remove_all(scan);
+  sfm_test::SimScanOptions options;
+  options.shots = kShots;
+  options.object = sim::ObjectKind::kBunny;
+  options.bunny_ply = bunny;
+  options.ground_truth = true;
+  sfm_test::write_sim_scan(scan, options);
+
+  std::ostringstream out, err;
+  sfm::CalibrateCommand calibrate;
+  calibrate.input = scan;
+  calibrate.ground_truth = scan / "truth_par.txt";
+  calibrate.calibration = scan / "turntable.calibration.json";
+  ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
+
+  sfm::ReconstructCommand reconstruct;
+  reconstruct.input = scan;
+  reconstruct.calibration = calibrate.calibration;
+  ASSERT_EQ(sfm::run_reconstruct(reconstruct, out, err), 0) << out.str() << err.str();
+  const nlohmann::json metrics =
+      nlohmann::json::parse(std::ifstream(scan / "reconstruction" / "metrics.json"));
+  ASSERT_TRUE(metrics.contains("ground_truth")) << out.str();
+  const nlohmann::json& truth = metrics["ground_truth"];
+  EXPECT_EQ(truth["aligned_cameras"].get<int>(), kShots) << out.str();
+  EXPECT_NEAR(truth["tau"].get<double>(), 0.01 * truth["diagonal"].get<double>(), 1e-9);
+  EXPECT_GE(truth["fscore"].get<double>(), 0.8) << out.str();
+  // The backdrop, table and platter are gone: nothing beyond 5 τ of the bunny.
+  EXPECT_EQ(truth["far_points"].get<size_t>(), 0u) << out.str();
+  std::cout << out.str().substr(out.str().rfind("dense ("));
+}
+
+}  // namespace
