@@ -112,7 +112,11 @@ Error move(const Line& line, LineWriter& out, bool relative) {
     mdeg = settings::units_to_mdeg(units);
   }
   e = machine::move_to(units, mdeg, line.has_seq, line.seq);
-  if (e == Error::kNone) out.field(PROTO_STR("target"), units).field_milli(PROTO_STR("deg"), mdeg);
+  if (e == Error::kNone) {
+    out.field(PROTO_STR("target"), units)
+        .field_milli(PROTO_STR("deg"), mdeg)
+        .field(PROTO_STR("session"), static_cast<int32_t>(report::session()));
+  }
   return e;
 }
 
@@ -143,6 +147,20 @@ Error spin(const Line& line, LineWriter& out) {
   const Error r = machine::spin(static_cast<int32_t>(v), line.has_seq, line.seq);
   if (r == Error::kNone) out.field(PROTO_STR("speed"), static_cast<int32_t>(v));
   return r;
+}
+
+// SESSION [id=<1..65535>]: sets (or only reports) the host's session id, forgotten on reset.
+Error session(const Line& line, LineWriter& out) {
+  const Error e = keys_only(line, PROTO_STR("id"), FlashStr::of(nullptr));
+  if (e != Error::kNone) return e;
+  if (line.field_count == 1) {
+    int32_t id;
+    if (!int_value(line.fields[0], &id)) return Error::kBadValue;
+    if (id < 1 || id > 65535) return Error::kOutOfRange;
+    report::set_session(static_cast<uint16_t>(id));
+  }
+  out.field(PROTO_STR("session"), static_cast<int32_t>(report::session()));
+  return Error::kNone;
 }
 
 Error stop(const Line& line, LineWriter&) {
@@ -203,6 +221,7 @@ const Verb kVerbs[] PROTO_FLASH_ATTR = {
     {"SPIN", spin}, {"STOP", stop},     {"ESTOP", estop},   {"CLEAR", clear},
     {"HOME", home}, {"ZERO", zero},     {"OUT", outputs},   {"MANUAL", manual},
     {"GET", get},   {"SET", set},       {"SAVE", save},     {"DEFAULTS", defaults},
+    {"SESSION", session},
 };
 
 void execute(const Line& line) {

@@ -13,6 +13,7 @@ char reply_line[proto::kMaxBoardLine];
 uint8_t reply_length;
 bool stored;  // reply_line holds the answer to stored_seq
 uint16_t stored_seq;
+uint16_t session_id;
 proto::LineWriter reply_writer(reply_line, sizeof reply_line);
 
 char event_line[proto::kMaxBoardLine];
@@ -32,6 +33,15 @@ void put(const char* line, uint8_t length) {
 
 void init() {
   stored = false;
+  session_id = 0;
+}
+
+uint16_t session() {
+  return session_id;
+}
+
+void set_session(uint16_t id) {
+  session_id = id;
 }
 
 proto::LineWriter& reply_ok(bool has_seq, uint16_t seq) {

@@ -7,8 +7,12 @@
 
 namespace report {
 
-// Forgets the stored reply (after reset).
+// Forgets the stored reply and the host's session (after reset).
 void init();
+// The host's session id (SESSION id=): 0 after every reset, so a host that set one can tell that
+// the board restarted even when the `@boot` line was lost on the way.
+uint16_t session();
+void set_session(uint16_t id);
 // Starts an `ok` reply, with the command's sequence number when it had one.
 proto::LineWriter& reply_ok(bool has_seq, uint16_t seq);
 // Replaces the reply being built with `err [N<seq>] code=<n> msg=<text>`.

@@ -134,6 +134,27 @@ TEST(Command, CtrlXRestartsTheBoard) {
   EXPECT_THROW(b.run_ms(1), fake_hal::Restarted);
 }
 
+// The host's session id lives in RAM only: a reset forgets it, which is how the host notices a
+// restart whose `@boot` it never received.
+TEST(Command, SessionIdIsReportedByMoveAndForgottenOnReset) {
+  {
+    Board b;
+    EXPECT_EQ(b.command("SESSION").num("session"), 0);
+    EXPECT_EQ(b.command("N7 SESSION id=4242").num("session"), 4242);
+    EXPECT_EQ(b.command("SESSION").num("session"), 4242);
+    const Msg move = b.command("MOVE deg=4.5");
+    EXPECT_EQ(move.word, "ok") << move.raw;
+    EXPECT_EQ(move.num("session"), 4242);
+    expect_error(b.command("SESSION id=0"), proto::Error::kOutOfRange);
+    expect_error(b.command("SESSION id=65536"), proto::Error::kOutOfRange);
+    expect_error(b.command("SESSION id=x"), proto::Error::kBadValue);
+    expect_error(b.command("SESSION name=1"), proto::Error::kBadArgument);
+    EXPECT_EQ(b.command("SESSION").num("session"), 4242);
+  }
+  Board again(/*keep_eeprom=*/true);
+  EXPECT_EQ(again.command("SESSION").num("session"), 0);
+}
+
 TEST(Command, GetAndSetConfiguration) {
   Board b;
   Msg m = b.command("GET max_speed accel");
