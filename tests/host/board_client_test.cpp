@@ -150,6 +150,9 @@ TEST(BoardClient, RejectsCommandsThatCannotBeFramed) {
   EXPECT_THROW(client.command(""), std::invalid_argument);
   EXPECT_THROW(client.command("MOVE deg=1*2"), std::invalid_argument);
   EXPECT_THROW(client.command("STATUS?"), std::invalid_argument);
+  EXPECT_THROW(client.command("MOVE deg=1!"), std::invalid_argument);
+  EXPECT_THROW(client.command("SET pos_ms=~100"), std::invalid_argument);    // resume
+  EXPECT_THROW(client.command("SET pos_ms=1\x18"), std::invalid_argument);  // Ctrl-X: reset
   EXPECT_THROW(client.command(std::string(65, 'A')), std::invalid_argument);
   EXPECT_TRUE(fake.executed.empty());
 }

@@ -1,6 +1,7 @@
 #include "fake_turntable.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -43,7 +44,7 @@ std::unique_ptr<capture::Link> fake_link(FakeTurntable& board) { return std::mak
 
 FakeTurntable::FakeTurntable() : random_(seed), start_(Clock::now()) { boot(); }
 
-void FakeTurntable::boot() {
+void FakeTurntable::boot(bool banner) {
   offset_ = true_angle();  // the firmware counts from where the platter happens to be
   from_ = to_ = offset_;
   move_end_ = 0;
@@ -51,7 +52,8 @@ void FakeTurntable::boot() {
   done_seq_.reset();
   last_seq_.reset();
   reader_.reset();
-  emit("@boot", std::nullopt, "proto=1 fw=fake-1.0");
+  session_ = 0;
+  if (banner) emit("@boot", std::nullopt, "proto=1 fw=fake-1.0");
 }
 
 double FakeTurntable::true_angle() {
@@ -104,7 +106,7 @@ void FakeTurntable::write(const std::string& bytes) {
       case proto::FeedResult::kLine: {
         const proto::Line& line = reader_.line();
         if (commands_++ == reset_at_command) {
-          boot();
+          boot(!quiet_reset);
           break;
         }
         if (commands_ - 1 == vanish_at_command) {
@@ -155,7 +157,7 @@ void FakeTurntable::execute(const proto::Line& line) {
     motion_seconds_ += duration + settle_ms / 1000.0;
     done_seq_ = line.seq;
     ++moves_;
-    return reply("ok", line, "");
+    return reply("ok", line, verb == "MOVE" ? "session=" + std::to_string(session_) : "");
   }
   if (verb == "SPIN") {
     spin_from_ = true_angle();
@@ -168,6 +170,11 @@ void FakeTurntable::execute(const proto::Line& line) {
     spin_deg_s_ = 0;
     move_end_ = t;
     return reply("ok", line, "");
+  }
+  if (verb == "SESSION") {
+    const proto::Field* id = line.find(PROTO_STR("id"));
+    if (id) session_ = std::atoi(field_text(id).c_str());
+    return reply("ok", line, "session=" + std::to_string(session_));
   }
   if (verb == "OUT" || verb == "GET" || verb == "SET") return reply("ok", line, "settle_ms=2");
   reply("err", line, "code=5 msg=unknown_command");

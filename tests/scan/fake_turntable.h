@@ -26,6 +26,7 @@ class FakeTurntable : public serial::ByteStream {
   int pos_every_ms = 5;       // `@pos` interval while spinning
   double byte_fault_rate = 0;  // each byte either way: dropped or flipped
   int reset_at_command = -1;   // the firmware restarts when this command (0-based) arrives
+  bool quiet_reset = false;    // that restart's `@boot` is lost on the line
   int vanish_at_command = -1;  // the port vanishes when this command arrives
   int vanished_opens = 3;      // opens that fail before it is back
   bool has_home_switch = true;
@@ -50,7 +51,7 @@ class FakeTurntable : public serial::ByteStream {
   void execute(const proto::Line& line);
   void reply(const std::string& word, const proto::Line& line, const std::string& fields);
   void emit(const std::string& word, std::optional<uint16_t> seq, const std::string& fields);
-  void boot();
+  void boot(bool banner = true);
   double reported(double physical) const { return physical - offset_; }
 
   proto::LineReaderWithBuffer<proto::kMaxCommandLine> reader_;
@@ -63,6 +64,7 @@ class FakeTurntable : public serial::ByteStream {
   double spin_deg_s_ = 0, spin_since_ = 0, spin_from_ = 0, next_pos_ = 0;
   double offset_ = 0;  // physical minus firmware angle: what a reset loses
   std::optional<uint16_t> last_seq_;
+  int session_ = 0;  // SESSION id=, forgotten on reset
   std::string last_reply_;
   int commands_ = 0;
   int moves_ = 0;

@@ -29,7 +29,7 @@ TEST(Turntable, MovesToAbsoluteAnglesAndReportsThem) {
 
 TEST(Turntable, FirmwareResetIsNoticedAndTheTableReHomed) {
   fakes::FakeTurntable board;
-  board.reset_at_command = 3;  // INFO, MOVE, MOVE, then this MOVE resets the board
+  board.reset_at_command = 4;  // INFO, SESSION, MOVE, MOVE, then this MOVE resets the board
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
   turntable.move_to(10);
@@ -39,9 +39,26 @@ TEST(Turntable, FirmwareResetIsNoticedAndTheTableReHomed) {
   EXPECT_EQ(turntable.firmware_resets(), 1);
 }
 
+// The reset's `@boot` is lost on the line: the board's reply to the repeated MOVE carries
+// session 0, not the one the host gave it, and that is enough to home again.
+TEST(Turntable, ResetWhoseBootLineIsLostIsNoticedBySession) {
+  fakes::FakeTurntable board;
+  board.reset_at_command = 4;
+  board.quiet_reset = true;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  turntable.move_to(10);
+  turntable.move_to(20);
+  EXPECT_NEAR(turntable.move_to(30), 30, 1e-9);
+  EXPECT_NEAR(board.true_angle(), 30, 1e-9) << "the platter's position after an unseen reset";
+  EXPECT_EQ(turntable.firmware_resets(), 1);
+  EXPECT_NEAR(turntable.move_to(40), 40, 1e-9);
+  EXPECT_EQ(turntable.firmware_resets(), 1) << "the new session is the board's now";
+}
+
 TEST(Turntable, VanishedPortIsReopenedAndTheMoveRepeated) {
   fakes::FakeTurntable board;
-  board.vanish_at_command = 2;
+  board.vanish_at_command = 3;  // the second MOVE
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
   turntable.move_to(10);
@@ -51,9 +68,20 @@ TEST(Turntable, VanishedPortIsReopenedAndTheMoveRepeated) {
   EXPECT_EQ(turntable.firmware_resets(), 1) << "reopening a UNO's port resets it: home again";
 }
 
+// Unplugged while connecting (the INFO after the banner): waited for, then connected; no homing,
+// since nothing had moved yet.
+TEST(Turntable, PortThatVanishesWhileConnectingIsWaitedFor) {
+  fakes::FakeTurntable board;
+  board.vanish_at_command = 0;  // INFO
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  EXPECT_NE(turntable.connect().find("proto=1"), std::string::npos);
+  EXPECT_EQ(turntable.firmware_resets(), 0);
+  EXPECT_NEAR(turntable.move_to(10), 10, 1e-9);
+}
+
 TEST(Turntable, PortThatNeverComesBackIsAClearError) {
   fakes::FakeTurntable board;
-  board.vanish_at_command = 1;
+  board.vanish_at_command = 2;  // the first MOVE, after INFO and SESSION
   board.vanished_opens = 1000000;
   capture::TurntableOptions options = fast();
   options.reconnect_timeout_ms = 200;
@@ -83,7 +111,7 @@ TEST(Turntable, NoisyLineStillReachesEveryAngle) {
 TEST(Turntable, ResetWithoutAHomeSwitchStopsWithAClearError) {
   fakes::FakeTurntable board;
   board.has_home_switch = false;
-  board.reset_at_command = 2;
+  board.reset_at_command = 3;  // the second MOVE
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
   turntable.move_to(10);

@@ -19,8 +19,11 @@ void check_command_text(const std::string& text) {
   if (text.empty() || text.size() > kMaxCommandText) {
     throw std::invalid_argument("command must be 1 to " + std::to_string(kMaxCommandText) + " characters");
   }
+  // The board acts on a real-time byte wherever it appears, so none may hide in a command.
   for (char c : text) {
-    if (c < 0x20 || c > 0x7E || c == '*' || c == proto::kRealtimeStatus || c == proto::kRealtimeStop) {
+    const bool realtime = c == proto::kRealtimeStatus || c == proto::kRealtimeStop ||
+                          c == proto::kRealtimeResume || c == proto::kRealtimeReset;
+    if (c < 0x20 || c > 0x7E || c == '*' || realtime) {
       throw std::invalid_argument("command '" + text + "' contains a character the protocol reserves");
     }
   }

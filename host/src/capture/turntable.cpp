@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <thread>
 
 #include "protocol/codes.h"
@@ -51,9 +52,54 @@ int Turntable::retransmissions() const {
   return retransmissions_before_ + (client_ ? client_->retransmissions() : 0);
 }
 
+// Nothing has moved yet, so a port that vanishes while connecting is only waited for (no
+// re-homing); until it vanished once, a port that cannot be opened is an error at once.
 std::string Turntable::connect() {
-  open_client();
-  return identity_;
+  const auto deadline = Clock::now() + std::chrono::milliseconds(options_.reconnect_timeout_ms);
+  bool vanished = false;
+  for (;;) {
+    try {
+      open_client();
+      claim_session();
+      return identity_;
+    } catch (const serial::PortVanished&) {
+      if (!vanished) spdlog::warn("the board's port {} vanished while connecting: waiting", link_->describe());
+      vanished = true;
+    } catch (const serial::SerialError&) {
+      if (!vanished || Clock::now() > deadline) throw;
+    }
+    if (options_.stop_requested()) throw Interrupted();
+    if (Clock::now() > deadline) {
+      throw serial::SerialError("the board's port " + link_->describe() +
+                                " vanished while connecting and did not come back within " +
+                                std::to_string(options_.reconnect_timeout_ms / 1000) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
+
+void Turntable::claim_session() {
+  std::random_device device;
+  uint16_t id = session_;
+  while (id == session_) id = static_cast<uint16_t>(std::uniform_int_distribution<int>(1, 65535)(device));
+  try {
+    send("SESSION id=" + std::to_string(id));
+    session_ = id;
+  } catch (const board::BoardError& e) {
+    if (e.code() != 5) throw;
+    session_ = 0;
+    spdlog::warn("the firmware has no SESSION command: a reset whose @boot is lost goes unnoticed; "
+                 "flash the current firmware");
+  }
+}
+
+bool Turntable::session_lost(const std::optional<board::BoardLine>& reply) {
+  if (session_ == 0) return false;
+  const board::BoardLine answer = reply ? *reply : send("SESSION");
+  if (!answer.has("session")) return false;
+  const bool lost = answer.get_int("session") != session_;
+  if (lost) spdlog::warn("the board forgot session {} ({}): it restarted unannounced", session_, answer.raw);
+  return lost;
 }
 
 // Opens the link, waits for the banner (opening a UNO resets it), then asks INFO and checks the
@@ -75,6 +121,7 @@ bool Turntable::open_client() {
     booted = true;
   } catch (const board::ProtocolError&) {
     spdlog::debug("no @boot banner from {}: the board was already running", link_->describe());
+    booted = session_lost();  // or its banner was lost
   }
   const board::BoardLine info = send("INFO");
   if (info.get_int("proto") != proto::kProtocolVersion) {
@@ -113,7 +160,14 @@ void Turntable::reconnect() {
 void Turntable::after_reset() {
   ++resets_;
   spdlog::warn("the board restarted (firmware reset): homing again");
+  while (client_->next_event(0)) {
+  }  // the banner (when it came) and whatever the old life left queued
+  if (!homed_) {
+    spdlog::warn("the scan did not start at the home switch (--home): the angles after this reset "
+                 "count from the switch, not from the first shot");
+  }
   try {
+    claim_session();  // first: a further reset while homing is caught too
     send("STOP");  // a retransmitted MOVE may have started on the fresh board: HOME is refused then
     wait_idle();
     home();
@@ -181,7 +235,9 @@ board::BoardLine Turntable::wait_done(uint16_t seq, std::optional<double> target
     if (Clock::now() < next_poll) continue;
     next_poll = Clock::now() + poll_every;
     board::BoardLine status = send("STATUS");
-    if (status.has("state") && status.get("state") == "idle" && status.has("deg") &&
+    const bool at_rest = status.has("state") && status.get("state") == "idle";
+    if (at_rest && session_lost()) throw FirmwareReset{};  // a reset cancels the move: idle
+    if (at_rest && status.has("deg") &&
         (!target || std::fabs(status.get_milli("deg") - *target) <= options_.tolerance_deg)) {
       idle = status;
     }
@@ -190,11 +246,18 @@ board::BoardLine Turntable::wait_done(uint16_t seq, std::optional<double> target
                              std::to_string(options_.move_timeout_ms) + " ms");
 }
 
+// Each failure is recovered at the start of the next try, inside it, so that the port vanishing
+// or the board restarting during a recovery (re-homing, reconnecting) is recovered in turn.
 double Turntable::move_to(double deg) {
+  enum class Recovery { kNone, kRehome, kReconnect } pending = Recovery::kNone;
   std::string last_problem;
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  for (int attempt = 0; attempt < 6; ++attempt) {
     try {
-      command("MOVE deg=" + milli(deg));
+      if (pending == Recovery::kReconnect) reconnect();
+      if (pending == Recovery::kRehome) after_reset();
+      pending = Recovery::kNone;
+      const board::BoardLine accepted = command("MOVE deg=" + milli(deg));
+      if (session_lost(accepted)) throw FirmwareReset{};  // moving in a frame the reset lost
       const board::BoardLine done = wait_done(client_->last_seq(), deg);
       const double reported = done.get_milli("deg");
       if (std::fabs(reported - deg) <= options_.tolerance_deg) return reported;
@@ -202,21 +265,30 @@ double Turntable::move_to(double deg) {
       spdlog::warn("MOVE to {}°: {}; moving again", milli(deg), last_problem);
     } catch (const FirmwareReset&) {
       last_problem = "the board restarted";
-      after_reset();
+      pending = Recovery::kRehome;
     } catch (const serial::PortVanished&) {
       last_problem = "the port vanished";
-      reconnect();
+      pending = Recovery::kReconnect;
     }
   }
   throw board::ProtocolError("the turntable did not reach " + milli(deg) + "° (" + last_problem + ")");
 }
 
 void Turntable::home() {
-  command("HOME");
-  try {
-    wait_done(client_->last_seq(), std::nullopt);
-  } catch (const FirmwareReset&) {
-    throw board::ProtocolError("the board restarted while homing");
+  for (int attempt = 0;; ++attempt) {
+    try {
+      command("HOME");
+      wait_done(client_->last_seq(), std::nullopt);
+      homed_ = true;
+      return;
+    } catch (const FirmwareReset&) {
+      throw board::ProtocolError("the board restarted while homing");
+    } catch (const serial::PortVanished&) {
+      if (attempt >= 2) throw;
+      const int resets_before = resets_;
+      reconnect();
+      if (resets_ != resets_before) return;  // the reconnect found a fresh board and homed it
+    }
   }
 }
 
@@ -252,6 +324,7 @@ void Turntable::stop() noexcept {
     send("STOP");
     wait_idle();  // the firmware refuses OUT while it decelerates
     send("OUT off");
+    spdlog::info("motor stopped, outputs off");
   } catch (const std::exception& e) {
     spdlog::warn("stopping the turntable: {}", e.what());
   }

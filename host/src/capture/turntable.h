@@ -1,6 +1,8 @@
 // The turntable as the scan sees it: absolute moves that end in the board's `@done`, spinning
 // with `@pos` events, and stopping. It survives the port vanishing (reopens it and waits for the
 // board) and a firmware reset (re-homes, then repeats the move), and checks each reported angle.
+// A reset whose `@boot` is lost is caught by the session id the host gives the board (SESSION),
+// which a reset forgets: every MOVE reply carries it, and STATUS silences and reconnects ask it.
 #pragma once
 
 #include <functional>
@@ -76,6 +78,10 @@ class Turntable {
   bool open_client();
   void reconnect();
   void after_reset();
+  // Gives the board a new session id (a firmware without SESSION: the check is off, with a warning).
+  void claim_session();
+  // True when `reply` (or, without one, the board's SESSION answer) shows another session.
+  bool session_lost(const std::optional<board::BoardLine>& reply = std::nullopt);
   // Asks STATUS until the board is idle (or alarmed), at most move_timeout_ms.
   void wait_idle();
   // One command, a malformed-line refusal retried; no reconnect.
@@ -91,6 +97,8 @@ class Turntable {
   int reconnects_ = 0;
   int resets_ = 0;
   int retransmissions_before_ = 0;  // of clients replaced by a reconnect
+  uint16_t session_ = 0;            // 0: none claimed (yet, or the firmware has no SESSION)
+  bool homed_ = false;              // a HOME succeeded: the angles are the switch's
 };
 
 }  // namespace capture
