@@ -91,15 +91,32 @@ TEST(SimCommand, ServesThePtyAtItsLinkAndReportsAtExit) {
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(link))) << "link removed at exit";
 }
 
-// DISABLED: open bug (issue 4). A SIGTERM that arrives right after start-up makes `scanhost sim`
-// with its camera hang on the way out (CI: 60 s timeout); before its handlers were installed
-// early, the same signal killed it outright. Find the hang in Simulator::stop / the camera server.
-TEST(SimCommand, DISABLED_StartsTheCameraServer) {
+// A SIGTERM right after start-up ends it cleanly, with its camera (it once hung in join()).
+TEST(SimCommand, StartsTheCameraServer) {
   SimProcess sim({"--speed", "2", "--camera-port", "0", "--object", "vase", "--width", "320", "--height", "240"});
   const std::string camera = sim.info["camera"];
   ASSERT_NE(camera.find("127.0.0.1:"), std::string::npos) << "camera line: " << camera;
   EXPECT_GT(std::stoi(camera.substr(camera.find(':') + 1)), 0);
   EXPECT_EQ(sim.stop(), 0);
+}
+
+// --estop-at presses the button (held for good with --estop-for -1): the firmware reports
+// alarm 1; --eeprom leaves the chip's 1024-byte image behind.
+TEST(SimCommand, EstopAtAndEepromFlags) {
+  const std::string eeprom =
+      (std::filesystem::temp_directory_path() / ("scanhost-sim-eeprom-" + std::to_string(getpid()))).string();
+  std::filesystem::remove(eeprom);
+  SimProcess sim({"--speed", "4", "--no-camera", "--estop-at", "0.5", "--estop-for", "-1", "--eeprom", eeprom});
+  {
+    auto port = serial::open_port(sim.info["pty"], 115200);
+    board::BoardClient client(*port);
+    client.wait_for_boot(5000);
+    EXPECT_EQ(client.wait_event("@alarm", std::nullopt, 5000).get_int("code"), 1);
+  }
+  EXPECT_EQ(sim.stop(), 0);
+  EXPECT_NE(sim.rest.find(" estop=1"), std::string::npos) << sim.rest;
+  EXPECT_EQ(std::filesystem::file_size(eeprom), 1024u);
+  std::filesystem::remove(eeprom);
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ void print_stats(const SimStats& s, std::ostream& out) {
       << " from_board_dropped=" << s.from_board.dropped
       << " from_board_corrupted=" << s.from_board.corrupted
       << " from_board_duplicated=" << s.from_board.duplicated << " stalled=" << s.stalled
-      << std::endl;
+      << " connections=" << s.connections << " estop=" << s.estop << std::endl;
 }
 
 int run_sim(SimFlags& flags, CLI::App& sub) {
@@ -112,6 +112,10 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   sub->add_option("--duration", flags->duration_s, "Stop after this many simulated seconds (default: on Ctrl-C)");
   sub->add_option("--seed", o.seed, "Seed of every random fault");
   sub->add_option("--pot", o.pot, "Potentiometer on A0, 0..1023")->check(CLI::Range(0, 1023));
+  sub->add_option("--eeprom", o.eeprom_file,
+                  "The chip's EEPROM image (1024 bytes): loaded at start if it exists, written on change and at exit");
+  sub->add_flag("!--no-reset-on-open", o.reset_on_open,
+                "Opening the pty does not reset the board (as a UNO with its auto-reset cut)");
   auto* faults = "Faults";
   sub->add_option("--drop", o.serial.drop, "Serial bytes dropped, per byte (both directions)")
       ->check(CLI::Range(0.0, 1.0))->group(faults);
@@ -127,6 +131,10 @@ void add_sim_command(CLI::App& app, int* exit_code) {
   sub->add_option("--reset-after-steps", o.reset_after_steps,
                   "Reset the chip once the motor has made this many net steps (a reset mid-move)")
       ->check(CLI::NonNegativeNumber)->group(faults);
+  sub->add_option("--estop-at", o.estop_at_s, "Simulated seconds at which the e-stop button is pressed")
+      ->group(faults);
+  sub->add_option("--estop-for", o.estop_for_s, "Seconds each e-stop press lasts (negative: for good)")
+      ->group(faults);
   sub->add_option("--lose-steps", o.mechanical.lose_step_rate,
                   "Per step: the rotor slips back one electrical cycle (4 full steps)")
       ->check(CLI::Range(0.0, 1.0))->group(faults);

@@ -130,6 +130,8 @@ class HostCoreChip : public Chip {
     timer_at_ = kNever;
     ++timer_generation_;
     rx_.clear();
+    tx_.clear();  // bytes still in the UART are lost: only the new life's @boot goes out
+    tx_free_at_ = now_;
     platter_.set_bridge(now_, 0);
     platter_.set_duty(now_, 0, 0);
     next_poll_ = now_ + kPollCycles;
