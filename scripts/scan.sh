@@ -8,7 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/tmp/scanner-configure.log 2>&1 \
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCANNER_BUILD_TESTS=OFF >/tmp/scanner-configure.log 2>&1 \
   || { cat /tmp/scanner-configure.log; exit 1; }
 cmake --build build
 build/host/scanhost selfcheck

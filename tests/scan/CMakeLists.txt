@@ -12,11 +12,22 @@ target_link_libraries(scan_tests PRIVATE scan_fakes scanhost_scan_commands scanh
   opencv_core opencv_imgcodecs GTest::gtest_main)
 gtest_discover_tests(scan_tests PROPERTIES TIMEOUT 120)
 
-# scan --sim: the built-in simulator through the real pty and network camera code.
+# scan --sim: the built-in simulator through the real pty and network camera code, in process
+# (with its faults) and as the real binary (Ctrl-C, then --resume).
+add_library(scan_sim_checks STATIC sim_scan_checks.cpp)
+target_link_libraries(scan_sim_checks PUBLIC scanhost_capture scanhost_sim_camera GTest::gtest)
 add_executable(scan_sim_tests sim_scan_test.cpp)
-target_link_libraries(scan_sim_tests PRIVATE scanhost_scan_commands scanhost_sim_camera
-  GTest::gtest_main)
+target_link_libraries(scan_sim_tests PRIVATE scan_sim_checks scanhost_scan_commands GTest::gtest_main)
+if(SCANNER_HAVE_SIMAVR AND SCANNER_HAVE_FIRMWARE)
+  target_compile_definitions(scan_sim_tests PRIVATE SCANNER_FIRMWARE_ELF="${FIRMWARE_ELF}")
+  add_dependencies(scan_sim_tests firmware-avr)
+endif()
 gtest_discover_tests(scan_sim_tests PROPERTIES TIMEOUT 300 LABELS slow)
+add_executable(scan_sim_resume_tests sim_resume_test.cpp)
+target_link_libraries(scan_sim_resume_tests PRIVATE scan_sim_checks GTest::gtest_main)
+target_compile_definitions(scan_sim_resume_tests PRIVATE SCANHOST_BINARY="$<TARGET_FILE:scanhost>")
+add_dependencies(scan_sim_resume_tests scanhost)
+gtest_discover_tests(scan_sim_resume_tests PROPERTIES TIMEOUT 300 LABELS slow)
 
 # The binary: bad flags, a bad config, an absent port, a camera that cannot open. Each must exit
 # non-zero with a message naming what is wrong.

@@ -159,15 +159,11 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
   std::unique_ptr<SimulatedScanner> simulator;  // outlives the turntable and camera that use it
   try {
     if (request.sim) {
-      SimScanOptions sim_options;
-      sim_options.speedup = request.sim_speed;
-      sim_options.object = request.sim_object;
-      sim_options.width = request.sim_width;
-      sim_options.height = request.sim_height;
+      SimScanOptions sim_options = request.sim_options;
       sim_options.bunny_ply = SCANNER_DATA_DIR "/meshes/bunny.ply";
       simulator = std::make_unique<SimulatedScanner>(machine, sim_options);
       if (!parts.link) parts.link = capture::make_serial_link(simulator->port(), c.baud);
-      if (!parts.camera) parts.camera = simulator->camera();
+      if (!parts.camera) parts.camera = simulator->camera(c.camera.timeout_ms);
     }
     if (!request.resume.empty()) {
       folder = capture::ScanFolder::open_for_resume(request.resume);
@@ -229,6 +225,10 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     const capture::ScanSummary summary = capture::run_capture(*folder, turntable, *parts.camera, options);
     progress.finish();
     print_summary(summary, *folder, turntable, out);
+    if (simulator) {
+      out << "  " << simulator->fault_summary() << "\n";
+      spdlog::info("{}", simulator->fault_summary());
+    }
     spdlog::info("{} of {} shots, {} re-shoots", folder->next_index(), folder->manifest().images, summary.reshoots);
     if (summary.interrupted) return 130;
   } catch (const config::ConfigError& e) {
@@ -264,14 +264,7 @@ void add_scan_command(CLI::App& app, int* exit_code) {
       ->check(CLI::ExistingDirectory)
       ->excludes("--out");
   sub->add_flag("--sim", r->sim, "Scan the built-in simulator instead of a board");
-  sub->add_option("--sim-speed", r->sim_speed, "With --sim: simulated seconds per wall-clock second")
-      ->check(CLI::Range(0.1, 100.0));
-  sub->add_option("--sim-object", r->sim_object, "With --sim: bunny (default), vase, box or plain")
-      ->check(CLI::IsMember({"bunny", "vase", "box", "plain"}));
-  sub->add_option("--sim-width", r->sim_width, "With --sim: the virtual camera's width in pixels")
-      ->check(CLI::Range(64, 8192));
-  sub->add_option("--sim-height", r->sim_height, "With --sim: the virtual camera's height in pixels")
-      ->check(CLI::Range(48, 8192));
+  add_sim_flags(*sub, r->sim_options);
   sub->add_option("--port", r->port, "Board's serial port, or auto (default): the one board found");
   sub->add_option("--baud", r->baud, "Serial speed (default 115200)");
   sub->add_option("--profile", r->profile, "Machine profile (TOML)");

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "app/scan_sim.h"
 #include "camera/camera.h"
 #include "capture/turntable.h"
 #include "config/scan_config.h"
@@ -21,10 +22,7 @@ struct ScanRequest {
   std::string out;          // --out; empty: a new dated folder
   std::string resume;       // --resume DIR
   bool sim = false;         // --sim
-  double sim_speed = 1;     // --sim-speed
-  std::string sim_object;   // --sim-object; default: the bunny when its mesh is there
-  int sim_width = 1280;     // --sim-width, --sim-height
-  int sim_height = 960;
+  SimScanOptions sim_options;  // --sim-*; bunny_ply is filled in by run_scan
   // Overrides of config keys, set only when their flag was given.
   std::optional<std::string> profile, port, direction, mode, camera, camera_address,
       camera_source, camera_folder, gpio_chip;

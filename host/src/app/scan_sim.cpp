@@ -1,5 +1,10 @@
 #include "app/scan_sim.h"
 
+#include <stdlib.h>
+
+#include <cerrno>
+#include <cstring>
+#include <sstream>
 #include <stdexcept>
 
 #include "camera/network_camera.h"
@@ -41,6 +46,20 @@ SimulatedScanner::SimulatedScanner(const profile::MachineProfile& profile, const
   sim::SimOptions o;
   o.profile = profile;
   o.speedup = options.speedup;
+  o.firmware_elf = options.firmware_elf;
+  o.seed = options.seed;
+  o.serial = {options.drop, options.corrupt, options.duplicate};
+  o.unplug_at_s = options.unplug_at_s;
+  o.unplug_for_s = options.unplug_for_s;
+  o.reset_at_s = options.reset_at_s;
+  o.reset_after_steps = options.reset_after_steps;
+  char dir[] = "/tmp/scanhost-sim-XXXXXX";
+  if (::mkdtemp(dir) == nullptr) throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
+  link_dir_ = dir;
+  o.link = (link_dir_ / "tty").string();  // a replugged pty is another /dev/pts/N: the link follows
+  o.camera.server.port = 0;  // any free port: never a phone's, never another scan's
+  o.camera.server.faults = {options.camera_timeout_rate, options.camera_refuse_rate,
+                            options.camera_corrupt_rate, options.seed};
   o.camera.enabled = true;
   o.camera.settings.width = options.width;
   o.camera.settings.height = options.height;
@@ -49,17 +68,29 @@ SimulatedScanner::SimulatedScanner(const profile::MachineProfile& profile, const
   sim::PlacedObject placed;
   placed.kind = object_kind(options);
   o.camera.scene.objects = {placed};
-  simulator_ = std::make_unique<sim::Simulator>(o);
+  try {
+    simulator_ = std::make_unique<sim::Simulator>(o);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove_all(link_dir_, ignored);
+    throw;
+  }
   simulator_->start();
 }
 
-SimulatedScanner::~SimulatedScanner() { simulator_->stop(); }
+SimulatedScanner::~SimulatedScanner() {
+  simulator_->stop();
+  simulator_.reset();  // removes the link
+  std::error_code ignored;
+  std::filesystem::remove_all(link_dir_, ignored);
+}
 
-std::string SimulatedScanner::port() const { return simulator_->device(); }
+std::string SimulatedScanner::port() const { return simulator_->link(); }
 
-std::unique_ptr<camera::Camera> SimulatedScanner::camera() {
+std::unique_ptr<camera::Camera> SimulatedScanner::camera(int reply_timeout_ms) {
   camera::NetworkCameraOptions options;
   options.port = simulator_->camera_port();
+  options.reply_timeout_ms = static_cast<uint32_t>(reply_timeout_ms);
   return std::make_unique<RecordingCamera>(std::make_unique<camera::NetworkCamera>(options),
                                            last_metadata_);
 }
@@ -72,6 +103,58 @@ void SimulatedScanner::write_object_mesh(const std::filesystem::path& groundtrut
 void SimulatedScanner::store_last_capture(const std::filesystem::path& groundtruth_dir,
                                           const std::string& stem) const {
   sim::store_ground_truth(groundtruth_dir, stem, *last_metadata_);
+}
+
+std::string SimulatedScanner::fault_summary() const {
+  const sim::SimStats s = simulator_->stats();
+  const sim::CameraServerCounts c = simulator_->camera_counts();
+  std::ostringstream text;
+  const auto wire = [&](const char* name, const sim::SerialFaultCounts& w) {
+    text << " " << name << " bytes=" << w.bytes << " dropped=" << w.dropped << " corrupted=" << w.corrupted
+         << " duplicated=" << w.duplicated;
+  };
+  text << "simulator:";
+  wire("to_board", s.to_board);
+  wire("from_board", s.from_board);
+  text << " unplugs=" << s.unplugs << " resets=" << s.resets << " captures=" << c.captures
+       << " camera_timeouts=" << c.timeouts << " camera_refused=" << c.refused
+       << " camera_corrupted=" << c.corrupted;
+  return text.str();
+}
+
+void add_sim_flags(CLI::App& command, SimScanOptions& o) {
+  const char* group = "Simulator (with --sim)";
+  command.add_option("--sim-speed", o.speedup, "Simulated seconds per wall-clock second")
+      ->check(CLI::Range(0.1, 100.0))->group(group);
+  command.add_option("--sim-object", o.object, "bunny (default), vase, box or plain")
+      ->check(CLI::IsMember({"bunny", "vase", "box", "plain"}))->group(group);
+  command.add_option("--sim-width", o.width, "The virtual camera's width (default: the profile's)")
+      ->check(CLI::Range(64, 8192))->group(group);
+  command.add_option("--sim-height", o.height, "The virtual camera's height (default: the profile's)")
+      ->check(CLI::Range(48, 8192))->group(group);
+  command.add_option("--sim-firmware", o.firmware_elf, "Run this AVR .elf in simavr, not the host-built core")
+      ->check(CLI::ExistingFile)->group(group);
+  command.add_option("--sim-seed", o.seed, "Seed of every random fault")->group(group);
+  command.add_option("--sim-drop", o.drop, "Serial bytes dropped, per byte (both directions)")
+      ->check(CLI::Range(0.0, 1.0))->group(group);
+  command.add_option("--sim-corrupt", o.corrupt, "Serial bytes with one bit flipped, per byte")
+      ->check(CLI::Range(0.0, 1.0))->group(group);
+  command.add_option("--sim-duplicate", o.duplicate, "Serial bytes sent twice, per byte")
+      ->check(CLI::Range(0.0, 1.0))->group(group);
+  command.add_option("--sim-unplug-at", o.unplug_at_s, "Simulated seconds at which the USB cable is pulled")
+      ->group(group);
+  command.add_option("--sim-unplug-for", o.unplug_for_s, "Seconds each unplug lasts (default 2)")
+      ->check(CLI::NonNegativeNumber)->group(group);
+  command.add_option("--sim-reset-at", o.reset_at_s, "Simulated seconds at which the chip resets")->group(group);
+  command.add_option("--sim-reset-after-steps", o.reset_after_steps,
+                     "Reset the chip once the motor has made this many net steps (mid-move)")
+      ->check(CLI::NonNegativeNumber)->group(group);
+  command.add_option("--sim-camera-timeout-rate", o.camera_timeout_rate, "Captures never answered")
+      ->check(CLI::Range(0.0, 1.0))->group(group);
+  command.add_option("--sim-camera-refuse-rate", o.camera_refuse_rate, "Camera connections reset at once")
+      ->check(CLI::Range(0.0, 1.0))->group(group);
+  command.add_option("--sim-camera-corrupt-rate", o.camera_corrupt_rate, "Captures with a damaged JPEG")
+      ->check(CLI::Range(0.0, 1.0))->group(group);
 }
 
 }  // namespace app
