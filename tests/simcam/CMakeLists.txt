@@ -2,6 +2,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 add_executable(simcam_tests
   render_test.cpp
+  render_texture_test.cpp
   exposure_test.cpp
   ground_truth_test.cpp
   network_camera_test.cpp

@@ -131,7 +131,9 @@ TEST(Exposure, TexturedObjectsGiveSiftFeaturesAndThePlainOneAlmostNone) {
   const int vase = sift_features(sim::ObjectKind::kVase);
   const int box = sift_features(sim::ObjectKind::kBox);
   const int plain = sift_features(sim::ObjectKind::kPlain);
-  EXPECT_GT(vase, 150);
+  // 140 on the vase since textures are filtered to the pixel footprint (sim/render_texture.h):
+  // the point-sampled textures also gave features on aliasing patterns.
+  EXPECT_GT(vase, 120);
   std::cout << "SIFT features: vase " << vase << ", box " << box << ", plain " << plain << "\n";
   EXPECT_GT(box, 60);
   EXPECT_LT(plain * 5, std::min(vase, box));

@@ -14,6 +14,7 @@ add_library(scanhost_sim_camera STATIC
   scene_ply.cpp
   scene_texture.cpp
   render.cpp
+  render_texture.cpp
   render_exposure.cpp
   render_camera.cpp
   ground_truth.cpp

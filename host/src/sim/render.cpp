@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "sim/render_texture.h"
+
 namespace sim {
 
 Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& p) const {
@@ -74,6 +76,10 @@ struct ScreenTriangle {
   Eigen::Vector2f uv[3];
   Eigen::Vector3f n[3];
   float x_min, x_max, y_min, y_max;
+  // Screen gradients (per pixel along x and y) of u/z, v/z and 1/z, which are affine on screen:
+  // they give each pixel's footprint in texels.
+  Eigen::Vector2f d_uvz_dx, d_uvz_dy;
+  float d_iz_dx, d_iz_dy;
   int texture;
   Part part;
 };
@@ -141,6 +147,15 @@ class TriangleSetup {
       std::swap(s.uv[1], s.uv[2]);
       std::swap(s.n[1], s.n[2]);
     }
+    const Eigen::Vector2f d1 = s.xy[1] - s.xy[0], d2 = s.xy[2] - s.xy[0];
+    const float det = d1.x() * d2.y() - d1.y() * d2.x();
+    const Eigen::Vector2f uvz1 = s.uv[1] * s.inv_z[1] - s.uv[0] * s.inv_z[0];
+    const Eigen::Vector2f uvz2 = s.uv[2] * s.inv_z[2] - s.uv[0] * s.inv_z[0];
+    const float iz1 = s.inv_z[1] - s.inv_z[0], iz2 = s.inv_z[2] - s.inv_z[0];
+    s.d_uvz_dx = (uvz1 * d2.y() - uvz2 * d1.y()) / det;
+    s.d_uvz_dy = (uvz2 * d1.x() - uvz1 * d2.x()) / det;
+    s.d_iz_dx = (iz1 * d2.y() - iz2 * d1.y()) / det;
+    s.d_iz_dy = (iz2 * d1.x() - iz1 * d2.x()) / det;
     s.x_min = std::min({s.xy[0].x(), s.xy[1].x(), s.xy[2].x()});
     s.x_max = std::max({s.xy[0].x(), s.xy[1].x(), s.xy[2].x()});
     s.y_min = std::min({s.xy[0].y(), s.xy[1].y(), s.xy[2].y()});
@@ -164,21 +179,6 @@ inline double edge(const Eigen::Vector2f& a, const Eigen::Vector2f& b, double px
 inline bool owns_edge(const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
   const float dx = b.x() - a.x(), dy = b.y() - a.y();
   return dy < 0 || (dy == 0 && dx > 0);
-}
-
-// Bilinear, repeating texture lookup at (u, v) in texels.
-inline Eigen::Vector3f sample(const cv::Mat& tex, float u, float v) {
-  const float x = u - 0.5f, y = v - 0.5f;
-  const float fx0 = std::floor(x), fy0 = std::floor(y);
-  const float ax = x - fx0, ay = y - fy0;
-  auto wrap = [](long i, int n) { return static_cast<int>(((i % n) + n) % n); };
-  const int x0 = wrap(static_cast<long>(fx0), tex.cols), x1 = (x0 + 1) % tex.cols;
-  const int y0 = wrap(static_cast<long>(fy0), tex.rows), y1 = (y0 + 1) % tex.rows;
-  const cv::Vec3b* r0 = tex.ptr<cv::Vec3b>(y0);
-  const cv::Vec3b* r1 = tex.ptr<cv::Vec3b>(y1);
-  auto at = [](const cv::Vec3b& c) { return Eigen::Vector3f(c[0], c[1], c[2]); };
-  return (at(r0[x0]) * (1 - ax) + at(r0[x1]) * ax) * (1 - ay) +
-         (at(r1[x0]) * (1 - ax) + at(r1[x1]) * ax) * ay;
 }
 
 struct BandBuffers {
@@ -257,8 +257,9 @@ void raster_band(const std::vector<ScreenTriangle>& tris, const std::vector<int>
   }
 }
 
-void shade_band(const Scene& scene, const std::vector<ScreenTriangle>& tris, int width, int row0,
-                int row1, const BandBuffers& b, RenderImage& out) {
+void shade_band(const Scene& scene, const std::vector<const TextureMips*>& mips,
+                const std::vector<ScreenTriangle>& tris, int width, int row0, int row1,
+                const BandBuffers& b, RenderImage& out) {
   const Light& light = scene.light;
   for (int r = row0; r < row1; ++r) {
     auto* colour = out.colour.ptr<cv::Vec3f>(r);
@@ -275,7 +276,11 @@ void shade_band(const Scene& scene, const std::vector<ScreenTriangle>& tris, int
       const Eigen::Vector2f uv = s.uv[0] * w0 + s.uv[1] * w1 + s.uv[2] * w2;
       const Eigen::Vector3f n = (s.n[0] * w0 + s.n[1] * w1 + s.n[2] * w2).normalized();
       const float shade = light.ambient + light.diffuse * std::max(0.0f, n.dot(light.to_light));
-      const Eigen::Vector3f albedo = sample(scene.textures[s.texture], uv.x(), uv.y());
+      // d(uv)/dx = (d(uv/z)/dx - uv d(1/z)/dx) * z, the same along y.
+      const float footprint = std::sqrt(std::max((s.d_uvz_dx - uv * s.d_iz_dx).squaredNorm(),
+                                                 (s.d_uvz_dy - uv * s.d_iz_dy).squaredNorm())) /
+                              inv_z;
+      const Eigen::Vector3f albedo = sample_footprint(*mips[s.texture], uv.x(), uv.y(), footprint);
       const Eigen::Vector3f rgb = albedo * shade;
       colour[c] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
       label[c] = static_cast<uint8_t>(s.part);
@@ -300,6 +305,17 @@ RenderImage render(const Scene& scene, const PinholeCamera& camera, double platt
                    world_from_turning.linear().cast<float>());
   }
 
+  // The scene's mip chains where they still belong to its textures, else built here.
+  std::vector<TextureMips> built;
+  built.reserve(scene.textures.size());
+  std::vector<const TextureMips*> mips;
+  for (size_t i = 0; i < scene.textures.size(); ++i) {
+    const bool cached = i < scene.texture_mips.size() && !scene.texture_mips[i].empty() &&
+                        scene.texture_mips[i][0].data == scene.textures[i].data;
+    if (!cached) built.push_back(build_texture_mips(scene.textures[i]));
+    mips.push_back(cached ? &scene.texture_mips[i] : &built.back());
+  }
+
   RenderImage out;
   out.colour = cv::Mat(camera.height, camera.width, CV_32FC3, cv::Scalar::all(0));
   out.labels = cv::Mat(camera.height, camera.width, CV_8UC1, cv::Scalar(0));
@@ -319,7 +335,7 @@ RenderImage render(const Scene& scene, const PinholeCamera& camera, double platt
       const int row0 = band * kBandRows, row1 = std::min(camera.height, row0 + kBandRows);
       raster_band(tris, band_tris.empty() ? none : band_tris[band], raster, camera.width, row0,
                   row1, buffers);
-      shade_band(scene, tris, camera.width, row0, row1, buffers, out);
+      shade_band(scene, mips, tris, camera.width, row0, row1, buffers, out);
     }
   });
   return out;

@@ -1,6 +1,7 @@
 // Software z-buffer rasterizer of the virtual scene. Written by hand because CI has no GPU and no
 // GL context, and no packaged CPU renderer gives a depth and a label image beside the colours.
-// Perspective-correct texture coordinates and normals, Lambertian shading, no anti-aliasing;
+// Perspective-correct texture coordinates and normals, Lambertian shading, textures filtered to
+// each pixel's footprint (mip chains, sim/render_texture.h) but no anti-aliasing of edges;
 // rows are rendered in parallel bands with TBB, each band testing only the row spans of the
 // triangles that reach it.
 #pragma once

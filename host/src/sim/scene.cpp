@@ -132,6 +132,7 @@ Scene build_scene(const SceneOptions& o) {
     scene.fixed.push_back(std::move(*m));
   }
 
+  for (const cv::Mat& t : scene.textures) scene.texture_mips.push_back(build_texture_mips(t));
   for (const auto& m : scene.turning) {
     for (const auto& p : m.positions) {
       scene.turning_radius_mm = std::max(scene.turning_radius_mm, p.head<2>().norm());

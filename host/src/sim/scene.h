@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/render_texture.h"
+
 namespace sim {
 
 // What a pixel shows; the renderer's label image uses these values.
@@ -46,9 +48,12 @@ struct Light {
 };
 
 struct Scene {
-  std::vector<cv::Mat> textures;  // CV_8UC3 BGR, sampled bilinearly and repeating
-  std::vector<Mesh> turning;      // platter frame
-  std::vector<Mesh> fixed;        // world frame
+  std::vector<cv::Mat> textures;  // CV_8UC3 BGR, repeating
+  // build_texture_mips of each texture, made once by build_scene; the renderer builds its own
+  // for a texture that is not (or no longer) the level 0 of its entry here.
+  std::vector<TextureMips> texture_mips;
+  std::vector<Mesh> turning;  // platter frame
+  std::vector<Mesh> fixed;    // world frame
   Light light;
   float turning_radius_mm = 0;  // largest distance of turning geometry from the axis
 
