@@ -32,7 +32,7 @@ if(TARGET scanhost_sim_camera)
   target_link_libraries(sfm_sim_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
     GTest::gtest_main)
   target_compile_definitions(sfm_sim_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
-  gtest_discover_tests(sfm_sim_tests PROPERTIES LABELS slow TIMEOUT 300)
+  gtest_discover_tests(sfm_sim_tests PROPERTIES LABELS slow TIMEOUT 600)
 else()
   add_test(NAME sfm_sim_scan_skipped COMMAND ${CMAKE_COMMAND} -E echo
     "SKIP: the simulator's renderer (library scanhost_sim_camera) is not in this build")

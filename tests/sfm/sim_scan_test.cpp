@@ -1,11 +1,14 @@
 // The sparse stage on a scan rendered by the simulator's virtual camera (sim_scan_writer.h):
 // every image registered, reprojection error < 1 px, each measured angle near the platter's true
 // angle (the issue's 0.2° is not met, see below); masks keep the object and drop the backdrop
-// (checked against the renderer's own labels).
+// (checked against the renderer's own labels). Rendered at the simulator's 1280x960. And a first
+// pair that COLMAP rejects does not end the reconstruction.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <fstream>
 #include <sstream>
 
 #include "sfm/commands.h"
@@ -21,7 +24,10 @@ constexpr int kShots = 24;
 TEST(SimScan, RenderedTurnRegistersEveryShot) {
   SFM_REQUIRE_COLMAP();
   sfm_test::TempDir dir("sfm-sim-scan");
-  const sfm_test::SimScan scan = sfm_test::write_sim_scan(dir.path(), kShots);
+  sfm_test::SimScanOptions options;
+  options.shots = kShots;
+  options.width = 1280;
+  const sfm_test::SimScan scan = sfm_test::write_sim_scan(dir.path(), options);
 
   sfm::ReconstructCommand command;
   command.input = dir.path();
@@ -36,16 +42,15 @@ TEST(SimScan, RenderedTurnRegistersEveryShot) {
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
   ASSERT_TRUE(m.ring && m.ring->max_abs_angle_error_deg) << table.str();
   ASSERT_TRUE(m.reference) << table.str();
-  // The issue asks for 0.2°; measured 0.96° max (0.58° RMS) in a smooth once-per-turn pattern,
-  // the same from the camera centres and from the relative rotations R_0^T R_i. It is not how
-  // angles are measured, nor the intrinsics: triangulated with the TRUE poses these matches
-  // reproject to 0.386 px, and a bundle adjustment started from the true poses moves them 0.74°
-  // away to 0.279 px, with the true intrinsics held fixed (freed, they stay within 1.5 % of the
-  // truth). The matches themselves favour the error: short tracks (4.4 views, 15° apart) of a
-  // small object leave the spacing of the angles weakly determined. Not met: this bound only
-  // keeps it from getting worse.
-  EXPECT_LE(*m.ring->max_abs_angle_error_deg, 1.5) << table.str();
-  EXPECT_LE(m.reference->max_rotation_error_deg, 1.5) << table.str();
+  // The issue asks for 0.2°. At the simulator's own 1280x960, measured 0.23-0.31° max (0.15°
+  // RMS) and rotations 0.27-0.32°; at 640x480 it was 0.84-1.17°. Not the renderer's geometry
+  // (images warped with the true depth and poses agree within 0.02 px on average) but how well
+  // SIFT locates features: the light is fixed while the vase, a surface of revolution, turns,
+  // so its shading stays put in the image and pulls features off their surface points (without
+  // shading: 0.16°), and smaller images put each feature on fewer pixels. Not met: this bound
+  // only keeps it from getting worse.
+  EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.4) << table.str();
+  EXPECT_LE(m.reference->max_rotation_error_deg, 0.45) << table.str();
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "reconstruction/metrics.json"));
 
   for (int i = 0; i < kShots; i += 6) {
@@ -62,6 +67,33 @@ TEST(SimScan, RenderedTurnRegistersEveryShot) {
     EXPECT_GT(object_kept, 0.93) << name;
     EXPECT_LT(backdrop_kept, 0.10) << name;
   }
+}
+
+TEST(SimScan, ARejectedFirstPairLetsColmapChooseItsOwn) {
+  // COLMAP tries only a forced first pair; this colmap rejects every forced one.
+  SFM_REQUIRE_COLMAP();
+  sfm_test::TempDir dir("sfm-sim-first-pair");
+  sfm_test::write_sim_scan(dir.path() / "scan", kShots);
+  const fs::path colmap = dir.path() / "colmap-rejecting-forced-pairs";
+  std::ofstream(colmap)
+      << "#!/bin/sh\n"
+         "case \"$*\" in *init_image_id1*) echo 'no initial pair'; exit 1;; esac\n"
+         "exec colmap \"$@\"\n";
+  fs::permissions(colmap, fs::perms::owner_all);
+
+  sfm::ReconstructCommand command;
+  command.input = dir.path() / "scan";
+  command.uncalibrated = true;
+  command.colmap = colmap.string();
+  std::ostringstream progress;
+  const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
+  EXPECT_EQ(stage.metrics.registered, kShots) << progress.str();
+  EXPECT_FALSE(stage.metrics.initial_pair);
+  std::vector<std::string> stages;
+  for (const auto& timing : stage.metrics.stages) stages.push_back(timing.name);
+  EXPECT_NE(std::find(stages.begin(), stages.end(), "mapping"), stages.end());
+  EXPECT_NE(std::find(stages.begin(), stages.end(), "mapping-any-pair"), stages.end());
+  EXPECT_TRUE(fs::is_regular_file(stage.workspace / "logs/mapping-any-pair.log"));
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& 
     std::filesystem::create_directories(truth_dir / "cameras");
     sim::write_object_mesh(scene, truth_dir / "object.ply");
   }
-  sim::PinholeCamera camera = sim::PinholeCamera().resized(640, 480);
+  sim::PinholeCamera camera =
+      sim::PinholeCamera().resized(scan_options.width, scan_options.width * 3 / 4);
   camera.world_from_camera = sim::turntable_camera_pose(480, 160, 70);
   std::filesystem::create_directories(root / "images");
   std::ofstream journal(root / "journal.jsonl");

@@ -1,7 +1,7 @@
 // A scan folder rendered by the simulator's virtual camera (sim/render.h), for the sfm tests and
 // bench-sfm: a vase on the textured platter in front of a still backdrop, `shots` evenly spaced
-// shots over one turn at 640x480, the camera's true intrinsics in scan.json (as a calibrated
-// camera's would be) and each shot's true pose kept for the comparison.
+// shots over one turn (640x480 unless told), the camera's true intrinsics in scan.json (as a
+// calibrated camera's would be) and each shot's true pose kept for the comparison.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -24,6 +24,7 @@ struct SimScan {
 
 struct SimScanOptions {
   int shots = 24;
+  int width = 640;  // pixels; the height is 3/4 of it (the simulator's own size is 1280)
   sim::ObjectKind object = sim::ObjectKind::kVase;
   std::filesystem::path bunny_ply;  // needed for the bunny
   // Also groundtruth/object.ply and groundtruth/cameras/NNNN.json, as `scanhost scan --sim`

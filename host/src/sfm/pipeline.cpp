@@ -247,20 +247,33 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
         "--output_path", (ws / "mapper").string(), "--Mapper.num_threads", threads,
         // Few neighbours see each point on a sparse ring: accept a pose from fewer inliers.
         "--Mapper.abs_pose_min_num_inliers", "15"};
-    if (const auto initial = choose_initial_pair(angles, verified, options.initial_pair_min_deg,
-                                                 options.initial_pair_max_deg)) {
-      result.initial_pair = {names[initial->first], names[initial->second]};
-      say(options,
-          "mapper: starting from " + names[initial->first] + " and " + names[initial->second]);
-      map_args =
-          concat(map_args,
-                 {"--Mapper.init_image_id1", std::to_string(ids.image_of_shot[initial->first]),
-                  "--Mapper.init_image_id2", std::to_string(ids.image_of_shot[initial->second])});
-    }
     if (known_camera) map_args = concat(map_args, fixed_intrinsics_flags("Mapper.ba_"));
+    const auto initial = choose_initial_pair(angles, verified, options.initial_pair_min_deg,
+                                             options.initial_pair_max_deg);
     fs::create_directories(ws / "mapper");
     try {
-      colmap.run("mapping", "mapper", map_args);
+      if (initial) {
+        result.initial_pair = {names[initial->first], names[initial->second]};
+        say(options,
+            "mapper: starting from " + names[initial->first] + " and " + names[initial->second]);
+        try {
+          colmap.run("mapping", "mapper",
+                     concat(map_args, {"--Mapper.init_image_id1",
+                                       std::to_string(ids.image_of_shot[initial->first]),
+                                       "--Mapper.init_image_id2",
+                                       std::to_string(ids.image_of_shot[initial->second])}));
+        } catch (const ColmapError&) {
+          // A forced first pair is the only one COLMAP tries, and its own two-view check can
+          // still reject it (seen on simulator scans): let COLMAP choose among all pairs.
+          say(options, "mapper: no model from that pair; letting COLMAP choose the first pair");
+          result.initial_pair.reset();
+          fs::remove_all(ws / "mapper");
+          fs::create_directories(ws / "mapper");
+          colmap.run("mapping-any-pair", "mapper", map_args);
+        }
+      } else {
+        colmap.run("mapping", "mapper", map_args);
+      }
     } catch (const ColmapError& e) {
       throw ColmapError(std::string(e.what()) +
                         "\nThe mapper found no starting pair (too little texture?). Calibrate the "
