@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "mvs/dense.h"
 #include "sfm/colmap_model.h"
 #include "sfm/ground_truth.h"
+#include "sfm/masks.h"
 #include "util/process.h"
 
 namespace {
@@ -52,10 +54,25 @@ void write_true_model(const fs::path& par, const fs::path& workspace) {
 }
 
 // The dense stage on templeSparseRing posed from templeSR_par.txt into `ws`, small and quick for
-// the test (the scanner's default is 640 px, 4 sources, 5 sweeps).
-mvs::DenseResult run_temple(const fs::path& ws, bool mesh) {
+// the test (the scanner's default is 640 px, 4 sources, 5 sweeps). With `masks`, object masks as
+// the SfM stage makes them (sfm::object_mask), against the data set's black backdrop as the
+// empty-platter photo: grey-level threshold 50, so that the dark grey support behind the temple's
+// base is background, and no growing, so that the silhouette does not bleed.
+mvs::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
   const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
   write_true_model(data / "templeSR_par.txt", ws);
+  if (masks) {
+    sfm::MaskOptions mask_options;
+    mask_options.threshold = 50;
+    mask_options.grow_fraction = 0;
+    fs::create_directories(ws / "masks");
+    for (const sfm::ReferenceView& view : sfm::read_reference_views(data / "templeSR_par.txt")) {
+      const cv::Mat image = cv::imread((data / view.name).string());
+      const cv::Mat black = cv::Mat::zeros(image.size(), image.type());
+      EXPECT_TRUE(cv::imwrite((ws / "masks" / (view.name + ".png")).string(),
+                              sfm::object_mask(image, black, mask_options)));
+    }
+  }
   mvs::DenseOptions options;
   options.workspace = ws;
   options.image_dir = data;
@@ -88,12 +105,15 @@ double share_in_true_box(const cloud::PointCloud& cloud) {
     if (!util::find_program("colmap")) GTEST_SKIP() << "colmap is not installed";     \
   } while (0)
 
-// The whole stage end to end: cloud.ply with normals and the right colours, the cleanup steps,
-// metrics.json; and the share inside the true box no worse than measured (see below).
-TEST(DenseStage, TempleSparseRingGivesAColouredCloudAndMetrics) {
+// The whole stage end to end without masks: cloud.ply with normals and the right colours, the
+// Poisson mesh, the cleanup steps, metrics.json. Without masks the support behind the temple's
+// base, a real surface the views agree on and joined to the temple where they touch, stays in
+// the cloud (no fusion bound or DBSCAN eps separates it): 90.9 % inside the true box, measured.
+TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
   TEMPLE_REQUIREMENTS();
   const fs::path ws = temp_dir("temple");
-  const mvs::DenseResult result = run_temple(ws, false);
+  const mvs::DenseResult result = run_temple(ws, true, false);
+  ASSERT_TRUE(result.mesh && fs::exists(*result.mesh));
   EXPECT_EQ(result.engine, "cpu-patchmatch");
   EXPECT_EQ(result.mvs.views, 16u);
   const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
@@ -103,7 +123,7 @@ TEST(DenseStage, TempleSparseRingGivesAColouredCloudAndMetrics) {
   double grey = 0;
   for (const cloud::Color& c : cloud.colors) grey += (c[0] + c[1] + c[2]) / 3.0;
   EXPECT_GT(grey / double(cloud.size()), 60.0);
-  EXPECT_GE(share_in_true_box(cloud), 0.85);  // measured 0.909; the 0.99 is below
+  EXPECT_GE(share_in_true_box(cloud), 0.85);  // a bound against getting worse
   ASSERT_EQ(result.clean.steps.size(), 2u);
   EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
   mvs::add_dense_metrics(result, ws / "metrics.json");
@@ -114,20 +134,15 @@ TEST(DenseStage, TempleSparseRingGivesAColouredCloudAndMetrics) {
   fs::remove_all(ws);
 }
 
-// DISABLED: 90.9 % of the cleaned cloud (5229 points) lies in the box at the 240 px this test can
-// afford, short of the 99 %. Where the rest comes from (projected into the views): the
-// dark grey support behind the temple's base, a real surface that the views agree on, joined to
-// the temple where they touch. No fusion bound separates it (min_num_pixels 3-4, max_depth_error
-// 0.005, max_reproj_error 1, max_normal_error 5: 88.9-92.3 %); DBSCAN with eps 0.006 instead of
-// the automatic 0.0093 gives 98.3 %, 0.004 splits the temple. It needs object masks, which this
-// data set lacks (the scanner makes them against its empty-platter photo). Run it with
-// --gtest_also_run_disabled_tests.
-TEST(DenseStage, DISABLED_TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
+// The criterion, with masks as the scanner has them: 99.13-99.15 % measured over three
+// runs (98.9 % with the masks grown by 1 % of the diagonal, 98.8 % at threshold 40).
+TEST(DenseStage, TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
   TEMPLE_REQUIREMENTS();
   const fs::path ws = temp_dir("temple-box");
-  const mvs::DenseResult result = run_temple(ws, true);
-  ASSERT_TRUE(result.mesh && fs::exists(*result.mesh));
-  EXPECT_GE(share_in_true_box(cloud::read_ply_cloud(ws / "cloud.ply")), 0.99);
+  const mvs::DenseResult result = run_temple(ws, false, true);
+  const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
+  ASSERT_GT(cloud.size(), 2000u);
+  EXPECT_GE(share_in_true_box(cloud), 0.99) << cloud.size() << " points";
   fs::remove_all(ws);
 }
 
