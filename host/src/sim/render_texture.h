@@ -1,8 +1,9 @@
 // Texture lookups for the renderer, filtered to the pixel's footprint. A camera pixel integrates
 // the light over its area; sampling a texture finer than the pixels at one point per pixel
-// aliases instead, and the aliased patterns do not move with the surface as it turns (they
-// biased SIFT positions and the simulator scan's SfM angles by ~0.5°). So each texture has a mip
-// chain of halved copies and a lookup blends the two levels around the footprint's size.
+// aliases instead, and the aliased patterns do not move with the surface as it turns (the
+// 640x480 simulator scan's SfM angles: 1.1° max error point-sampled, 0.84-0.92° filtered so,
+// 0.3-0.6° with 2x-4x supersampling, which also smooths edges). So each texture has a mip chain
+// of halved copies and a lookup blends the two levels around the footprint's size.
 #pragma once
 
 #include <Eigen/Core>

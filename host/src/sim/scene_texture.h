@@ -1,5 +1,6 @@
 // Procedural colour textures for the virtual scene: deterministic from a seed, band-limited to a
-// few texels so that they neither alias in the renderer nor give SIFT unstable features.
+// few texels so that they give SIFT no unstable features (the renderer also filters them to each
+// pixel's footprint, sim/render_texture.h, as they are finer than the pixels at 640x480).
 #pragma once
 
 #include <opencv2/core.hpp>
