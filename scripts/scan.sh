@@ -12,10 +12,14 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCANNER_BUILD_TESTS=OF
   || { cat /tmp/scanner-configure.log; exit 1; }
 cmake --build build
 build/host/scanhost selfcheck
-out="scans/scan-$(date +%Y%m%d-%H%M%S)"
+# A dated folder under scans/ unless the arguments name one (--out DIR or --resume DIR).
+folder=(--out "scans/scan-$(date +%Y%m%d-%H%M%S)")
+for arg in "$@"; do
+  case "$arg" in --out | --out=* | --resume | --resume=*) folder=() ;; esac
+done
 mkdir -p scans
 if build/host/scanhost ports | grep -q "likely board"; then
-  exec build/host/scanhost scan --images 80 --out "$out" "$@"
+  exec build/host/scanhost scan --images 80 "${folder[@]}" "$@"
 fi
 echo "scan.sh: no board plugged in: scanning the built-in simulator"
-exec build/host/scanhost scan --sim --images 80 --out "$out" "$@"
+exec build/host/scanhost scan --sim --images 80 "${folder[@]}" "$@"
