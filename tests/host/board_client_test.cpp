@@ -124,6 +124,23 @@ TEST(BoardClient, DamagedReplyAndDamagedCommandAreBothRecovered) {
   EXPECT_EQ(client.retransmissions(), 2);
 }
 
+// A damaged reply proves the board answers: more of them than `retries` allows for silence are
+// still recovered (a 1 % noisy cable damages most long replies), but not without end.
+TEST(BoardClient, DamagedRepliesGetTheirOwnLargerBudget) {
+  FakeBoard fake;
+  fake.corrupt_replies = 8;
+  board::ClientOptions options = fast_options();
+  options.damaged_retries = 10;
+  board::BoardClient client(fake, options);
+  EXPECT_EQ(client.command("STATUS").get("verb"), "STATUS");
+  EXPECT_EQ(fake.executed.size(), 1u);
+  EXPECT_EQ(client.retransmissions(), 8);
+
+  fake.corrupt_replies = 100;
+  EXPECT_THROW(client.command("INFO"), board::ProtocolError);
+  EXPECT_EQ(client.retransmissions(), 8 + 10);
+}
+
 TEST(BoardClient, ErrorReplyBecomesBoardErrorWithItsCode) {
   FakeBoard fake;
   board::BoardClient client(fake, fast_options());

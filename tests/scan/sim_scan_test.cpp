@@ -56,9 +56,7 @@ TEST(SimScan, EveryShotAtItsCommandedAngleWithGroundTruth) {
 // (refused connections, damaged JPEGs, captures never answered). Still 80 distinct images, each
 // at its angle, nothing lost and nothing twice. --home: after the reset the scan re-homes, and
 // only a scan that started at the switch keeps its angles through that.
-// DISABLED while it fails: in a seeded run the unplug lands during the first homing and, after the
-// reconnect, the re-homing ends in "no reply from the board to 'STATUS' after 5 tries".
-TEST(SimScan, DISABLED_EightyShotsRideOutDamagedBytesUnplugResetAndCameraFailures) {
+TEST(SimScan, EightyShotsRideOutDamagedBytesUnplugResetAndCameraFailures) {
   app::ScanRequest r = small_sim_scan("scan_sim_faults", 80);
   r.home = true;
   r.camera_timeout_ms = 1500;

@@ -38,7 +38,7 @@ BoardError::BoardError(int code, const std::string& text, const std::string& com
 BoardClient::BoardClient(serial::ByteStream& stream, ClientOptions options)
     : stream_(stream), options_(options), seq_(options.first_seq.value_or(random_seq())) {}
 
-std::optional<BoardLine> BoardClient::read_line(Clock::time_point deadline) {
+std::optional<BoardLine> BoardClient::read_line(Clock::time_point deadline, bool until_damage) {
   for (;;) {
     while (!pending_bytes_.empty()) {
       const char c = pending_bytes_.front();
@@ -47,8 +47,10 @@ std::optional<BoardLine> BoardClient::read_line(Clock::time_point deadline) {
       if (!line_end && current_raw_.size() < kMaxRawLine) current_raw_ += c;
       const proto::FeedResult result = reader_.feed(c);
       if (result == proto::FeedResult::kLine && options_.require_checksum && !reader_.line().has_checksum) {
+        damaged_seen_ = true;
         if (on_damaged_) on_damaged_(current_raw_);  // its '*' was lost: nothing vouches for the rest
         current_raw_.clear();
+        if (until_damage) return std::nullopt;
         continue;
       }
       if (result == proto::FeedResult::kLine) {
@@ -56,8 +58,12 @@ std::optional<BoardLine> BoardClient::read_line(Clock::time_point deadline) {
         current_raw_.clear();
         return line;
       }
-      if (result == proto::FeedResult::kError && on_damaged_) on_damaged_(current_raw_);
+      if (result == proto::FeedResult::kError) {
+        damaged_seen_ = true;
+        if (on_damaged_) on_damaged_(current_raw_);
+      }
       if (line_end) current_raw_.clear();
+      if (result == proto::FeedResult::kError && until_damage) return std::nullopt;
     }
     const auto remaining =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
@@ -76,16 +82,27 @@ BoardLine BoardClient::command(const std::string& text) {
   if (length == 0) throw std::invalid_argument("command '" + text + "' does not fit a protocol line");
   const std::string line(buffer, length);
 
-  for (int attempt = 0; attempt <= options_.retries; ++attempt) {
-    if (attempt > 0) ++retransmissions_;
+  // A silent try may mean the board is gone, so those are few; a try that saw damage (a line that
+  // failed its checksum, or the board's `err` for our damaged line) proves the board answers on a
+  // noisy line: it is sent again at once, up to damaged_retries times (a 120-character reply at
+  // 1 % damaged bytes arrives whole only about 3 tries in 10).
+  int silent = 0;
+  int damaged = 0;
+  for (bool first = true;; first = false) {
+    if (!first) ++retransmissions_;
     stream_.write(line);
+    damaged_seen_ = false;
     const auto deadline = Clock::now() + std::chrono::milliseconds(options_.reply_timeout_ms);
-    while (std::optional<BoardLine> reply = read_line(deadline)) {
+    bool our_line_damaged = false;
+    while (std::optional<BoardLine> reply = read_line(deadline, true)) {
       if (reply->is_event()) {
         events_.push_back(std::move(*reply));
         continue;
       }
-      if (reply->word == "err" && !reply->seq) break;  // our line arrived damaged: send it again
+      if (reply->word == "err" && !reply->seq) {  // our line arrived damaged: send it again
+        our_line_damaged = true;
+        break;
+      }
       if (reply->seq != seq_) continue;                 // a late answer to an earlier try
       if (reply->word == "ok") return std::move(*reply);
       if (reply->word == "err") {
@@ -93,9 +110,13 @@ BoardLine BoardClient::command(const std::string& text) {
         throw BoardError(reply->has("code") ? static_cast<int>(reply->get_int("code")) : -1, msg, text);
       }
     }
+    const bool saw_damage = our_line_damaged || damaged_seen_;
+    if (saw_damage ? ++damaged > options_.damaged_retries : ++silent > options_.retries) break;
   }
-  throw ProtocolError("no reply from the board to '" + text + "' after " + std::to_string(options_.retries + 1) +
-                      " tries of " + std::to_string(options_.reply_timeout_ms) + " ms");
+  throw ProtocolError("no reply from the board to '" + text + "' after " +
+                      std::to_string(silent + damaged) + " tries (" + std::to_string(silent) +
+                      " silent for " + std::to_string(options_.reply_timeout_ms) + " ms, " +
+                      std::to_string(damaged) + " damaged)");
 }
 
 std::optional<BoardLine> BoardClient::next_event(int timeout_ms) {

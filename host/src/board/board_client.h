@@ -34,7 +34,8 @@ class ProtocolError : public std::runtime_error {
 
 struct ClientOptions {
   int reply_timeout_ms = 500;  // per try; PROTOCOL.md gives the board's worst-case latency
-  int retries = 4;             // retransmissions after the first try
+  int retries = 4;             // retransmissions after silent tries (no reply within the timeout)
+  int damaged_retries = 30;    // retransmissions after a damaged line: the board does answer
   bool require_checksum = true;  // the firmware checksums every line: one without is damaged
   std::optional<uint16_t> first_seq;  // default: random, so a restarted host never repeats the
                                       // board's last sequence number by chance of a fixed start
@@ -66,7 +67,9 @@ class BoardClient {
 
  private:
   using Clock = std::chrono::steady_clock;
-  std::optional<BoardLine> read_line(Clock::time_point deadline);
+  // The next whole line before `deadline`; with until_damage, nullopt at the first damaged line
+  // (most likely the reply being waited for: no use waiting out the try).
+  std::optional<BoardLine> read_line(Clock::time_point deadline, bool until_damage = false);
 
   serial::ByteStream& stream_;
   ClientOptions options_;
@@ -77,6 +80,7 @@ class BoardClient {
   std::deque<BoardLine> events_;
   std::function<void(const std::string&)> on_damaged_;
   int retransmissions_ = 0;
+  bool damaged_seen_ = false;  // a line failed framing since the last command line was written
 };
 
 }  // namespace board

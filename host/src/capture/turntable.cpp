@@ -167,14 +167,18 @@ void Turntable::after_reset() {
                  "count from the switch, not from the first shot");
   }
   try {
-    claim_session();  // first: a further reset while homing is caught too
-    send("STOP");  // a retransmitted MOVE may have started on the fresh board: HOME is refused then
-    wait_idle();
+    calm_fresh_board();
     home();
   } catch (const board::BoardError& e) {
     throw board::ProtocolError(std::string("the board restarted and lost its position, and homing "
                                            "failed: ") + e.what() + "; home it by hand, then --resume");
   }
+}
+
+void Turntable::calm_fresh_board() {
+  claim_session();  // first: a further reset while homing is caught too
+  send("STOP");  // a retransmitted MOVE may have started on the fresh board: HOME is refused then
+  wait_idle();
 }
 
 // A line damaged where its checksum marker was arrives unchecked (the checksum is optional) and
@@ -235,6 +239,13 @@ board::BoardLine Turntable::wait_done(uint16_t seq, std::optional<double> target
     if (Clock::now() < next_poll) continue;
     next_poll = Clock::now() + poll_every;
     board::BoardLine status = send("STATUS");
+    if (status.has("state") && status.get("state") == "hold") {
+      // The host never sends `!`: a damaged byte became one (' ' with a bit flipped) on the way.
+      spdlog::warn("the board paused the move in a feed hold nobody asked for (a damaged byte?): "
+                   "resuming it");
+      client_->realtime(proto::kRealtimeResume);
+      continue;
+    }
     const bool at_rest = status.has("state") && status.get("state") == "idle";
     if (at_rest && session_lost()) throw FirmwareReset{};  // a reset cancels the move: idle
     if (at_rest && status.has("deg") &&
@@ -275,14 +286,20 @@ double Turntable::move_to(double deg) {
 }
 
 void Turntable::home() {
+  bool restarted = false;
   for (int attempt = 0;; ++attempt) {
     try {
+      if (restarted) calm_fresh_board();  // inside the try: the port may vanish meanwhile
+      restarted = false;
       command("HOME");
       wait_done(client_->last_seq(), std::nullopt);
       homed_ = true;
       return;
-    } catch (const FirmwareReset&) {
-      throw board::ProtocolError("the board restarted while homing");
+    } catch (const FirmwareReset&) {  // homing again finds the switch as well as the first time
+      if (attempt >= 2) throw board::ProtocolError("the board restarted while homing (3rd try)");
+      ++resets_;
+      spdlog::warn("the board restarted while homing: homing again");
+      restarted = true;
     } catch (const serial::PortVanished&) {
       if (attempt >= 2) throw;
       const int resets_before = resets_;

@@ -78,6 +78,8 @@ class Turntable {
   bool open_client();
   void reconnect();
   void after_reset();
+  // A new session, and the motor stopped and idle: a fresh board may run a retransmitted command.
+  void calm_fresh_board();
   // Gives the board a new session id (a firmware without SESSION: the check is off, with a warning).
   void claim_session();
   // True when `reply` (or, without one, the board's SESSION answer) shows another session.
