@@ -40,5 +40,16 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search segmentation filt
 add_executable(bench_dense EXCLUDE_FROM_ALL bench_dense.cpp)
 target_include_directories(bench_dense SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(bench_dense PRIVATE dense_synthetic ${PCL_LIBRARIES})
-add_custom_target(bench-dense COMMAND bench_dense DEPENDS bench_dense USES_TERMINAL
-  COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points")
+if(TARGET scanhost_sim_camera)
+  # The whole dense stage on an 80-view bunny scan rendered at 1280x960 (about 20 min here).
+  add_executable(bench_dense_stage EXCLUDE_FROM_ALL bench_dense_stage.cpp ../sfm/sim_scan_writer.cpp)
+  target_include_directories(bench_dense_stage PRIVATE ../sfm)
+  target_link_libraries(bench_dense_stage PRIVATE scanhost_sfm_commands scanhost_sim_camera)
+  target_compile_definitions(bench_dense_stage PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+  add_custom_target(bench-dense COMMAND bench_dense COMMAND bench_dense_stage
+    DEPENDS bench_dense bench_dense_stage USES_TERMINAL
+    COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points; the dense stage of an 80-view scan")
+else()
+  add_custom_target(bench-dense COMMAND bench_dense DEPENDS bench_dense USES_TERMINAL
+    COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points")
+endif()
