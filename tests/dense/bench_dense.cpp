@@ -1,7 +1,7 @@
 // bench-dense: the CPU MVS per view at 1280x960 (`bench_dense mvs-small`: 320x240), coarse to
 // fine against one level, wall and CPU time; and DBSCAN and SOR on a 1,000,000-point cloud
 // against PCL's EuclideanClusterExtraction and StatisticalOutlierRemoval, in the same run.
-// Prints name=value lines.
+// Prints name=value lines. The whole dense stage of an 80-view scan is bench_dense_stage.cpp.
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -96,7 +96,6 @@ void bench_mvs(int width, int height) {
   std::printf("mvs_colmap=%s\n", mvs::colmap_has_cuda("colmap")
                                      ? "colmap patch_match_stereo present (not timed here)"
                                      : "none (this COLMAP has no CUDA: no patch_match_stereo)");
-  std::printf("dense_80_view_sim_scan=skipped (not timed by bench-dense)\n");
 }
 
 std::vector<Eigen::Vector3f> million_points() {
