@@ -87,6 +87,9 @@ void send_event() {
 }
 
 void boot() {
+  // A line end first: a reset cuts the line it was sending, and the host would read that half
+  // line and the banner as one damaged line.
+  hal::serial_write("\n", 1);
   event(PROTO_STR("@boot"))
       .field(PROTO_STR("proto"), proto::kProtocolVersion)
       .field(PROTO_STR("fw"), PROTO_STR(FIRMWARE_VERSION))

@@ -29,7 +29,7 @@ proto::LineWriter& event(proto::FlashStr word);
 // Sends the event line.
 void send_event();
 
-// `@boot proto=1 fw=<version> caps=<list>`.
+// A line end, then `@boot proto=1 fw=<version> caps=<list>`.
 void boot();
 // `@alarm code=<n> msg=<text>`.
 void alarm(proto::Alarm a);

@@ -47,6 +47,7 @@ void Board::collect() {
   while ((end = partial_.find('\n')) != std::string::npos) {
     const std::string raw = partial_.substr(0, end + 1);
     partial_.erase(0, end + 1);
+    if (raw == "\n") continue;  // the line end the banner starts with
     proto::LineReaderWithBuffer<proto::kMaxBoardLine> reader;
     proto::FeedResult r = proto::FeedResult::kPending;
     for (char c : raw) r = reader.feed(c);
