@@ -146,6 +146,46 @@ TEST(DenseStage, TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
   fs::remove_all(ws);
 }
 
+// A COLMAP built with CUDA (a wrapper round the real one that says so in `-h` and whose
+// patch_match_stereo fails as a missing GPU would) gets its own patch_match_stereo on the
+// undistorted workspace, with the geometric-consistency pass, and its failure names the stage.
+TEST(DenseStage, ColmapWithCudaRunsItsOwnPatchMatchStereo) {
+  TEMPLE_REQUIREMENTS();
+  const fs::path ws = temp_dir("cuda");
+  const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
+  write_true_model(data / "templeSR_par.txt", ws);
+  const fs::path wrapper = ws / "colmap-cuda", calls = ws / "calls.txt";
+  std::ofstream(wrapper) << "#!/bin/sh\n"
+                            "if [ \"$1\" = -h ]; then echo 'COLMAP 3.8 (Commit 0 with CUDA)'; exit 0; fi\n"
+                            "echo \"$@\" >> " << calls.string() << "\n"
+                            "if [ \"$1\" = patch_match_stereo ]; then echo 'no CUDA device'; exit 1; fi\n"
+                            "exec colmap \"$@\"\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  EXPECT_TRUE(mvs::colmap_has_cuda(wrapper.string()));
+  EXPECT_FALSE(mvs::colmap_has_cuda("colmap")) << "Debian's COLMAP 3.8 is built without CUDA";
+  mvs::DenseOptions options;
+  options.workspace = ws;
+  options.image_dir = data;
+  options.max_image_size = 240;
+  options.colmap = wrapper.string();
+  try {
+    mvs::run_dense(options, nullptr);
+    FAIL() << "the failing patch_match_stereo was not reported";
+  } catch (const sfm::ColmapError& e) {
+    EXPECT_NE(std::string(e.what()).find("patch_match_stereo"), std::string::npos) << e.what();
+  }
+  std::ifstream in(calls);
+  std::string line, pmvs;
+  while (std::getline(in, line)) {
+    if (line.rfind("patch_match_stereo", 0) == 0) pmvs = line;
+  }
+  EXPECT_NE(pmvs.find("--workspace_path " + (ws / "dense").string()), std::string::npos) << pmvs;
+  EXPECT_NE(pmvs.find("--PatchMatchStereo.geom_consistency true"), std::string::npos) << pmvs;
+  EXPECT_FALSE(fs::exists(ws / "dense" / "stereo" / "depth_maps" / "templeSR0001.png.geometric.bin"))
+      << "the CPU PatchMatch ran as well";
+  fs::remove_all(ws);
+}
+
 TEST(DenseStage, BadInputsGiveClearErrors) {
   const fs::path ws = temp_dir("bad");
   mvs::DenseOptions options;
