@@ -46,12 +46,11 @@ std::string table(const report::Metrics& m) {
   return text.str();
 }
 
-// DISABLED: not repeatable, and the error sits at the issue's 0.5° bound: CI measured 0.552°,
-// its author 0.42°; with --threads 1 (2026-12-13) 0.599° (fail) then a pass. Threads are not
-// the cause: COLMAP 3.8 seeds --random_seed into the main thread's generator only, and every
-// worker thread (verification, the mapper's controller) seeds its own thread_local one from the
-// clock. Open bug of issue 6: meet the bound with a margin (accuracy), since runs will differ.
-TEST(Middlebury, DISABLED_TempleUncalibratedThenCalibratedFromItsOwnRun) {
+// COLMAP 3.8 runs are not repeatable (each worker thread seeds its own generator from the clock),
+// so the errors differ from run to run. With the masks not grown (sfm/masks.h), 21 uncalibrated
+// runs measured 0.31-0.47° max rotation error (the bound is 0.5°; 0.36-0.58° with grown masks),
+// and the calibrated runs 0.19-0.35°.
+TEST(Middlebury, TempleUncalibratedThenCalibratedFromItsOwnRun) {
   SFM_REQUIRE_COLMAP();
   const Set temple = middlebury_set("templeSparseRing", "templeSR");
   SFM_REQUIRE_DATA(temple.images);

@@ -17,7 +17,10 @@ struct MaskOptions {
   int working_side = 1024;       // masks are computed at this longest side, then scaled up
   int threshold = 30;            // grey-level difference (largest over the channels) that is object
   double close_fraction = 0.03;  // closing kernel, fraction of the image diagonal
-  double grow_fraction = 0.01;   // final dilation, so features on the silhouette are kept
+  // Final dilation. None by default: features on the silhouette mix object and backdrop and do
+  // not stay on one surface point as the object turns (templeSparseRing, 21 runs: rotation error
+  // 0.31-0.47° max ungrown, 0.36-0.58° with 1 % of the diagonal).
+  double grow_fraction = 0;
   double min_kept_fraction = 0.005;  // a mask keeping less than this is not trusted
 };
 
@@ -25,7 +28,7 @@ struct MaskOptions {
 cv::Mat temporal_median(const std::vector<cv::Mat>& images);
 
 // 255 where `image` differs from `background` (the object), 0 elsewhere; cleaned up: small specks
-// removed, parts joined, holes filled, grown a little. Same size as the inputs.
+// removed, parts joined, holes filled, grown by grow_fraction. Same size as the inputs.
 cv::Mat object_mask(const cv::Mat& image, const cv::Mat& background, const MaskOptions& options);
 
 struct MaskSummary {
