@@ -1,14 +1,15 @@
-// The sparse stage on a scan rendered by the simulator's virtual camera (sim_scan_writer.h):
-// every image registered, reprojection error < 1 px, each measured angle near the platter's true
-// angle (the issue's 0.2° is not met, see below); masks keep the object and drop the backdrop
-// (checked against the renderer's own labels). Rendered at the simulator's 1280x960. And a first
-// pair that COLMAP rejects does not end the reconstruction.
+// The sparse stage on a scan rendered by the simulator's virtual camera (sim_scan_writer.h), as
+// `scanhost scan --images 80` takes it: every image registered, reprojection error < 1 px, each
+// measured angle within 0.2° of the platter's true angle; masks keep the object and drop the
+// backdrop (checked against the renderer's own labels). Rendered at the simulator's 1280x960.
+// And a first pair that COLMAP rejects does not end the reconstruction.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "sfm/commands.h"
@@ -19,14 +20,18 @@
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kShots = 24;
+constexpr int kShots = 80;  // the product's default scan
 
-TEST(SimScan, RenderedTurnRegistersEveryShot) {
+TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
   SFM_REQUIRE_COLMAP();
+  const fs::path bunny = fs::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+  if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
   sfm_test::TempDir dir("sfm-sim-scan");
   sfm_test::SimScanOptions options;
   options.shots = kShots;
   options.width = 1280;
+  options.object = sim::ObjectKind::kBunny;
+  options.bunny_ply = bunny;
   const sfm_test::SimScan scan = sfm_test::write_sim_scan(dir.path(), options);
 
   sfm::ReconstructCommand command;
@@ -42,18 +47,16 @@ TEST(SimScan, RenderedTurnRegistersEveryShot) {
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
   ASSERT_TRUE(m.ring && m.ring->max_abs_angle_error_deg) << table.str();
   ASSERT_TRUE(m.reference) << table.str();
-  // The issue asks for 0.2°. At the simulator's own 1280x960, measured 0.23-0.31° max (0.15°
-  // RMS) and rotations 0.27-0.32°; at 640x480 it was 0.84-1.17°. Not the renderer's geometry
-  // (images warped with the true depth and poses agree within 0.02 px on average) but how well
-  // SIFT locates features: the light is fixed while the vase, a surface of revolution, turns,
-  // so its shading stays put in the image and pulls features off their surface points (without
-  // shading: 0.16°), and smaller images put each feature on fewer pixels. Not met: this bound
-  // only keeps it from getting worse.
-  EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.4) << table.str();
-  EXPECT_LE(m.reference->max_rotation_error_deg, 0.45) << table.str();
+  // Measured 0.08° max (0.04° RMS), rotations 0.14°. Fewer shots do worse: each feature is
+  // seen by fewer views, and SIFT's positions are biased by shading that stays put while the
+  // object turns under the fixed light (24 shots of the vase, a surface of revolution: 0.23-0.31°;
+  // 80 shots of it: 0.13°).
+  EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.2) << table.str();
+  EXPECT_LE(m.reference->max_rotation_error_deg, 0.3) << table.str();
+  std::cout << table.str();
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "reconstruction/metrics.json"));
 
-  for (int i = 0; i < kShots; i += 6) {
+  for (int i = 0; i < kShots; i += 20) {
     char name[48];
     std::snprintf(name, sizeof name, "reconstruction/masks/images/%04d.jpg.png", i);
     const cv::Mat mask = cv::imread((dir.path() / name).string(), cv::IMREAD_GRAYSCALE);
@@ -73,7 +76,8 @@ TEST(SimScan, ARejectedFirstPairLetsColmapChooseItsOwn) {
   // COLMAP tries only a forced first pair; this colmap rejects every forced one.
   SFM_REQUIRE_COLMAP();
   sfm_test::TempDir dir("sfm-sim-first-pair");
-  sfm_test::write_sim_scan(dir.path() / "scan", kShots);
+  constexpr int kFewShots = 24;
+  sfm_test::write_sim_scan(dir.path() / "scan", kFewShots);
   const fs::path colmap = dir.path() / "colmap-rejecting-forced-pairs";
   std::ofstream(colmap)
       << "#!/bin/sh\n"
@@ -87,7 +91,7 @@ TEST(SimScan, ARejectedFirstPairLetsColmapChooseItsOwn) {
   command.colmap = colmap.string();
   std::ostringstream progress;
   const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
-  EXPECT_EQ(stage.metrics.registered, kShots) << progress.str();
+  EXPECT_EQ(stage.metrics.registered, kFewShots) << progress.str();
   EXPECT_FALSE(stage.metrics.initial_pair);
   std::vector<std::string> stages;
   for (const auto& timing : stage.metrics.stages) stages.push_back(timing.name);
