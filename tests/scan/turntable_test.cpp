@@ -1,10 +1,35 @@
 #include "capture/turntable.h"
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <memory>
+#include <sstream>
 
 #include "fake_turntable.h"
 
 namespace {
+
+// What the default logger writes while this lives.
+class LogCapture {
+ public:
+  LogCapture() : sink_(std::make_shared<spdlog::sinks::ostream_sink_mt>(text_)) {
+    spdlog::default_logger()->sinks().push_back(sink_);
+  }
+  ~LogCapture() {
+    auto& sinks = spdlog::default_logger()->sinks();
+    sinks.erase(std::remove(sinks.begin(), sinks.end(), sink_), sinks.end());
+  }
+  std::string text() const { return text_.str(); }
+
+ private:
+  std::ostringstream text_;
+  std::shared_ptr<spdlog::sinks::ostream_sink_mt> sink_;
+};
+
+constexpr const char* kNotHomedWarning = "did not start at the home switch";
 
 capture::TurntableOptions fast() {
   capture::TurntableOptions options;
@@ -30,6 +55,7 @@ TEST(Turntable, MovesToAbsoluteAnglesAndReportsThem) {
 TEST(Turntable, FirmwareResetIsNoticedAndTheTableReHomed) {
   fakes::FakeTurntable board;
   board.reset_at_command = 4;  // INFO, SESSION, MOVE, MOVE, then this MOVE resets the board
+  LogCapture log;
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
   turntable.move_to(10);
@@ -37,6 +63,23 @@ TEST(Turntable, FirmwareResetIsNoticedAndTheTableReHomed) {
   EXPECT_NEAR(turntable.move_to(30), 30, 1e-9);
   EXPECT_NEAR(board.true_angle(), 30, 1e-9) << "after a reset the angle must come from a new home";
   EXPECT_EQ(turntable.firmware_resets(), 1);
+  EXPECT_NE(log.text().find(kNotHomedWarning), std::string::npos)
+      << "the first shots counted from where the table stood, the rest count from the switch";
+}
+
+// --home was asked, but the port vanished during that first homing and the board came back
+// fresh: it homes again, and the scan did start at the switch.
+TEST(Turntable, FirstHomingCutShortIsNotTakenForAScanWithoutHome) {
+  fakes::FakeTurntable board;
+  board.vanish_at_command = 2;  // INFO, SESSION, then HOME
+  LogCapture log;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  turntable.home();
+  EXPECT_EQ(turntable.firmware_resets(), 1) << log.text();
+  EXPECT_NEAR(turntable.move_to(30), 30, 1e-9);
+  EXPECT_NEAR(board.true_angle(), 30, 1e-9);
+  EXPECT_EQ(log.text().find(kNotHomedWarning), std::string::npos) << log.text();
 }
 
 // The reset's `@boot` is lost on the line: the board's reply to the repeated MOVE carries

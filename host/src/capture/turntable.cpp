@@ -162,7 +162,7 @@ void Turntable::after_reset() {
   spdlog::warn("the board restarted (firmware reset): homing again");
   while (client_->next_event(0)) {
   }  // the banner (when it came) and whatever the old life left queued
-  if (!homed_) {
+  if (!home_asked_) {
     spdlog::warn("the scan did not start at the home switch (--home): the angles after this reset "
                  "count from the switch, not from the first shot");
   }
@@ -291,9 +291,9 @@ void Turntable::home() {
     try {
       if (restarted) calm_fresh_board();  // inside the try: the port may vanish meanwhile
       restarted = false;
+      home_asked_ = true;  // a reset cutting this homing short still means the scan homed first
       command("HOME");
       wait_done(client_->last_seq(), std::nullopt);
-      homed_ = true;
       return;
     } catch (const FirmwareReset&) {  // homing again finds the switch as well as the first time
       if (attempt >= 2) throw board::ProtocolError("the board restarted while homing (3rd try)");

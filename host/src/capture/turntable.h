@@ -100,7 +100,7 @@ class Turntable {
   int resets_ = 0;
   int retransmissions_before_ = 0;  // of clients replaced by a reconnect
   uint16_t session_ = 0;            // 0: none claimed (yet, or the firmware has no SESSION)
-  bool homed_ = false;              // a HOME succeeded: the angles are the switch's
+  bool home_asked_ = false;         // HOME was sent: the angles are (or will be) the switch's
 };
 
 }  // namespace capture
