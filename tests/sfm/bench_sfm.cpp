@@ -1,6 +1,8 @@
 // bench-sfm: the sparse stage against plain COLMAP (feature_extractor, exhaustive_matcher, mapper:
-// no masks, no pair list, no turntable) on the same images, in one run. Prints name=value lines:
-// wall time, registered images and mean reprojection error of both, and the wall-time ratio.
+// no masks, no pair list, no turntable) on the same images, in one run, and against plain COLMAP
+// given this stage's object masks (where the unmasked run fails on the still background, this one
+// still times exhaustive matching against the pair list). Prints name=value lines: wall time,
+// registered images and mean reprojection error of each, and the wall-time ratios.
 //
 //   bench_sfm IMAGE_DIR ANGLE_LIST [REFERENCE_PAR_TXT] [NAME]
 //   bench_sfm --sim SHOTS      (a scan of SHOTS images rendered by the simulator, 640x480)
@@ -12,6 +14,8 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -19,6 +23,7 @@
 #include "scan/angle_list.h"
 #include "sfm/colmap_runner.h"
 #include "sfm/commands.h"
+#include "sfm/masks.h"
 #include "sim_scan_writer.h"
 
 namespace {
@@ -29,16 +34,25 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Plain COLMAP on the folder; the largest model's figures, or zeros when the mapper built none.
-report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, double* seconds) {
+// Plain COLMAP on the folder, with the sparse stage's object masks when `masked` (made before the
+// clock starts); the largest model's figures, or zeros when the mapper built none.
+report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, bool masked,
+                             double* seconds) {
   fs::remove_all(ws);
   fs::create_directories(ws / "mapper");
   const std::string db = (ws / "database.db").string(), images = input.image_dir.string();
+  std::vector<std::string> extract = {"--database_path", db, "--image_path", images,
+                                      "--ImageReader.single_camera", "1", "--SiftExtraction.use_gpu",
+                                      "0", "--SiftExtraction.num_threads", "2"};
+  if (masked) {
+    std::vector<std::string> names;
+    for (const scan::Shot& shot : input.shots) names.push_back(shot.name);
+    sfm::write_masks(input.image_dir, names, input.background, ws / "masks", sfm::MaskOptions{});
+    extract.insert(extract.end(), {"--ImageReader.mask_path", (ws / "masks").string()});
+  }
   sfm::ColmapRunner colmap(ws / "logs", {});
   const auto start = std::chrono::steady_clock::now();
-  colmap.run("features", "feature_extractor",
-             {"--database_path", db, "--image_path", images, "--ImageReader.single_camera", "1",
-              "--SiftExtraction.use_gpu", "0", "--SiftExtraction.num_threads", "2"});
+  colmap.run("features", "feature_extractor", extract);
   colmap.run(
       "matching", "exhaustive_matcher",
       {"--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", "2"});
@@ -109,13 +123,16 @@ int main(int argc, char** argv) {
     if (command.angles) scan::apply_angles(input, scan::read_angle_list(*command.angles));
     std::cout << "set=" << name << "\nimages=" << input.shots.size() << '\n';
 
-    double plain_s = 0, ours_s = 0;
-    const report::Metrics plain = plain_colmap(input, ws / "plain", &plain_s);
+    double plain_s = 0, masked_s = 0, ours_s = 0;
+    const report::Metrics plain = plain_colmap(input, ws / "plain", false, &plain_s);
     print("colmap_exhaustive", plain, plain_s);
+    const report::Metrics masked = plain_colmap(input, ws / "plain-masked", true, &masked_s);
+    print("colmap_exhaustive_masked", masked, masked_s);
     try {
       const report::Metrics turntable = ours(command, &ours_s);
       print("scanhost_incremental", turntable, ours_s);
-      std::cout << "speedup_incremental=" << plain_s / ours_s << '\n';
+      std::cout << "speedup_incremental=" << plain_s / ours_s << '\n'
+                << "speedup_incremental_vs_masked=" << masked_s / ours_s << '\n';
     } catch (const sfm::ColmapError&) {
       // The mapper cannot start on this set (dinoSparseRing): nothing registered.
       std::cout << "scanhost_incremental_registered=0\n";
@@ -135,7 +152,8 @@ int main(int argc, char** argv) {
       double calibrated_s = 0;
       const report::Metrics calibrated = ours(command, &calibrated_s);
       print("scanhost_calibrated", calibrated, calibrated_s);
-      std::cout << "speedup_calibrated=" << plain_s / calibrated_s << '\n';
+      std::cout << "speedup_calibrated=" << plain_s / calibrated_s << '\n'
+                << "speedup_calibrated_vs_masked=" << masked_s / calibrated_s << '\n';
     }
     fs::remove_all(ws);
     return 0;
