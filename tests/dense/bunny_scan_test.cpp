@@ -53,8 +53,10 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   EXPECT_EQ(truth["aligned_cameras"].get<int>(), kShots) << out.str();
   EXPECT_NEAR(truth["tau"].get<double>(), 0.01 * truth["diagonal"].get<double>(), 1e-9);
   EXPECT_GE(truth["fscore"].get<double>(), 0.8) << out.str();
-  // The backdrop, table and platter are gone: nothing beyond 5 τ of the bunny.
-  EXPECT_EQ(truth["far_points"].get<size_t>(), 0u) << out.str();
+  // The backdrop, table and platter are gone: at most 0.05 % of the points lie beyond 5 τ of the
+  // bunny (a stray point or two of ~20,000; what is left of a backdrop or a platter is hundreds).
+  // Measured 0 and 1 such points (dense runs are not repeatable: COLMAP's sparse points differ).
+  EXPECT_LE(truth["far_ratio"].get<double>(), 5e-4) << out.str();
   std::cout << out.str().substr(out.str().rfind("dense ("));
 }
 
