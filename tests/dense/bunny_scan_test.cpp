@@ -23,7 +23,7 @@ constexpr int kShots = 36;
 
 TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   SFM_REQUIRE_COLMAP();
-  const fs::path bunny = fs::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+  const fs::path bunny = sfm_test::bunny_mesh();
   if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
   // Left in place after the run for inspection (cloud.ply, metrics.json); replaced by the next.
   const fs::path scan = fs::temp_directory_path() / "dense-bunny-scan";

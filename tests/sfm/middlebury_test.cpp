@@ -32,11 +32,11 @@ sfm::ReconstructCommand command_for(const Set& set, const fs::path& out) {
 }
 
 // The bounds: camera positions within 1 % of the ring radius, rotations within 0.5°.
-void expect_close_to_reference(const report::Metrics& m) {
+void expect_close_to_reference(const report::Metrics& m, double max_rotation_deg = 0.5) {
   ASSERT_TRUE(m.reference.has_value());
   EXPECT_EQ(m.reference->compared, m.registered);
   EXPECT_LE(m.reference->max_position_error_ratio, 0.01);
-  EXPECT_LE(m.reference->max_rotation_error_deg, 0.5);
+  EXPECT_LE(m.reference->max_rotation_error_deg, max_rotation_deg);
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
 }
 
@@ -64,10 +64,7 @@ TEST(Middlebury, TempleUncalibratedThenCalibratedFromItsOwnRun) {
   const sfm::SparseStage first = sfm::run_sparse_stage(uncalibrated, progress);
   EXPECT_EQ(first.metrics.mode, "incremental");
   EXPECT_GE(first.metrics.registered, 14) << table(first.metrics);
-  ASSERT_TRUE(first.metrics.reference.has_value());
-  EXPECT_LE(first.metrics.reference->max_position_error_ratio, 0.01) << table(first.metrics);
-  EXPECT_LE(first.metrics.reference->max_rotation_error_deg, 0.7) << table(first.metrics);
-  EXPECT_LT(first.metrics.mean_reprojection_error_px, 1.0);
+  expect_close_to_reference(first.metrics, 0.7);
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/metrics.json"));
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/masks/templeSR0001.png.png"));
   EXPECT_NE(progress.str().find("mapping: done"), std::string::npos) << progress.str();

@@ -24,7 +24,7 @@ constexpr int kShots = 80;  // the product's default scan
 
 TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
   SFM_REQUIRE_COLMAP();
-  const fs::path bunny = fs::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+  const fs::path bunny = sfm_test::bunny_mesh();
   if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
   sfm_test::TempDir dir("sfm-sim-scan");
   sfm_test::SimScanOptions options;

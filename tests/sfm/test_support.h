@@ -31,6 +31,11 @@ inline std::filesystem::path middlebury(const std::string& set) {
   return std::filesystem::path(SCANNER_DATA_DIR) / "middlebury" / set;
 }
 
+// The Stanford bunny, the simulator's ground-truth object.
+inline std::filesystem::path bunny_mesh() {
+  return std::filesystem::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+}
+
 inline bool have_colmap() {
   return util::find_program("colmap").has_value();
 }

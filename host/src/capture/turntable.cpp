@@ -286,12 +286,12 @@ double Turntable::move_to(double deg) {
 }
 
 void Turntable::home() {
+  home_asked_ = true;  // a reset cutting this homing short still means the scan homed first
   bool restarted = false;
   for (int attempt = 0;; ++attempt) {
     try {
       if (restarted) calm_fresh_board();  // inside the try: the port may vanish meanwhile
       restarted = false;
-      home_asked_ = true;  // a reset cutting this homing short still means the scan homed first
       command("HOME");
       wait_done(client_->last_seq(), std::nullopt);
       return;
