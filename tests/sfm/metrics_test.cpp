@@ -1,5 +1,6 @@
 // metrics.json and the table from a synthetic reconstruction whose figures are known: cameras on
-// a ring, points projected exactly, one image not registered, one observation 2 px off.
+// a ring, points projected exactly, one image not registered, one observation 2 px off; and one
+// whose poses were put on the mapper's ring.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -134,6 +135,39 @@ TEST(Metrics, JsonFileCarriesEveryFigure) {
   EXPECT_NE(table.str().find("registered images                 7/8"), std::string::npos)
       << table.str();
   EXPECT_NE(table.str().find("images/5.jpg"), std::string::npos);
+}
+
+// When the poses were put on the mapper's ring, the ring and the angle errors are the mapper's.
+TEST(Metrics, RingPosedModelIsMeasuredOnTheMappersPoses) {
+  Synthetic s = synthetic();
+  sfm::Model mapper = s.result.model;
+  mapper.images.erase(7);  // shot 6: posed from its angle only
+  sfm::Image& turned = mapper.images.at(4);  // shot 3, seen 2° further on than commanded
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(2 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d center = turn * turned.center();
+  turned.rotation = Eigen::Quaterniond(turned.rotation.toRotationMatrix() * turn.transpose());
+  turned.translation = -(turned.rotation * center);
+  s.result.mapper_model = mapper;
+  s.result.mode = "incremental+ring";
+
+  const report::Metrics m = report::compute_metrics(s.input, s.result, &s.reference);
+  EXPECT_EQ(m.registered, kShots - 1);
+  ASSERT_TRUE(m.mapper_registered.has_value());
+  EXPECT_EQ(*m.mapper_registered, kShots - 2);
+  EXPECT_TRUE(m.shots[6].registered);
+  EXPECT_FALSE(m.shots[6].angle_error_deg.has_value());
+  ASSERT_TRUE(m.shots[3].angle_error_deg && m.shots[0].angle_error_deg);
+  EXPECT_NEAR(*m.shots[3].angle_error_deg - *m.shots[0].angle_error_deg, 2, 1e-6);
+  EXPECT_GT(*m.ring->max_abs_angle_error_deg, 1.5);
+  // The final poses are the ring's: they still match the reference exactly.
+  EXPECT_LT(m.reference->max_rotation_error_deg, 1e-6);
+
+  std::ostringstream table;
+  report::print_table(m, table);
+  EXPECT_NE(table.str().find("registered by the mapper          6/8"), std::string::npos)
+      << table.str();
+  EXPECT_EQ(report::to_json(m).at("mapper_registered_images"), kShots - 2);
 }
 
 }  // namespace

@@ -32,11 +32,11 @@ sfm::ReconstructCommand command_for(const Set& set, const fs::path& out) {
 }
 
 // The issue's bounds: camera positions within 1 % of the ring radius, rotations within 0.5°.
-void expect_close_to_reference(const report::Metrics& m, double max_rotation_deg = 0.5) {
+void expect_close_to_reference(const report::Metrics& m) {
   ASSERT_TRUE(m.reference.has_value());
   EXPECT_EQ(m.reference->compared, m.registered);
   EXPECT_LE(m.reference->max_position_error_ratio, 0.01);
-  EXPECT_LE(m.reference->max_rotation_error_deg, max_rotation_deg);
+  EXPECT_LE(m.reference->max_rotation_error_deg, 0.5);
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
 }
 
@@ -47,11 +47,9 @@ std::string table(const report::Metrics& m) {
 }
 
 // COLMAP 3.8 runs are not repeatable (each worker thread seeds its own generator from the clock),
-// so the errors differ from run to run. The calibrated run holds the issue's bounds (0.19-0.35°
-// max rotation error measured). The uncalibrated one does not, reliably: with the masks not grown
-// (sfm/masks.h) 21 runs measured 0.31-0.47°, then a ctest run 0.561° (0.36-0.58° with grown
-// masks; one run in ~45 with other masks 0.96°). Open in issue 6; its rotations are held to 0.7°
-// here, against getting worse.
+// so the errors differ from run to run. The mapper's own poses missed the issue's 0.5° now and
+// then (0.31-0.56° max rotation error in 22 runs); posed on the ring fitted to them, 0.19-0.43°.
+// The calibrated run from that measured 0.19-0.35°.
 TEST(Middlebury, TempleUncalibratedThenCalibratedFromItsOwnRun) {
   SFM_REQUIRE_COLMAP();
   const Set temple = middlebury_set("templeSparseRing", "templeSR");
@@ -62,9 +60,11 @@ TEST(Middlebury, TempleUncalibratedThenCalibratedFromItsOwnRun) {
   sfm::ReconstructCommand uncalibrated = command_for(temple, dir.path() / "uncalibrated");
   uncalibrated.uncalibrated = true;
   const sfm::SparseStage first = sfm::run_sparse_stage(uncalibrated, progress);
-  EXPECT_EQ(first.metrics.mode, "incremental");
-  EXPECT_GE(first.metrics.registered, 14) << table(first.metrics);
-  expect_close_to_reference(first.metrics, 0.7);
+  EXPECT_EQ(first.metrics.mode, "incremental+ring") << progress.str();
+  ASSERT_TRUE(first.metrics.mapper_registered.has_value());
+  EXPECT_GE(*first.metrics.mapper_registered, 14) << table(first.metrics);
+  EXPECT_EQ(first.metrics.registered, 16) << table(first.metrics);
+  expect_close_to_reference(first.metrics);
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/metrics.json"));
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/masks/templeSR0001.png.png"));
   EXPECT_NE(progress.str().find("mapping: done"), std::string::npos) << progress.str();

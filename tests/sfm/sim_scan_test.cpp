@@ -43,6 +43,8 @@ TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
   const report::Metrics& m = stage.metrics;
   std::ostringstream table;
   report::print_table(m, table);
+  EXPECT_EQ(m.mode, "incremental+ring") << progress.str();
+  EXPECT_EQ(m.mapper_registered, kShots) << table.str();
   EXPECT_EQ(m.registered, kShots) << table.str();
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
   ASSERT_TRUE(m.ring && m.ring->max_abs_angle_error_deg) << table.str();
@@ -91,7 +93,9 @@ TEST(SimScan, ARejectedFirstPairLetsColmapChooseItsOwn) {
   command.colmap = colmap.string();
   std::ostringstream progress;
   const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
-  EXPECT_EQ(stage.metrics.registered, kFewShots) << progress.str();
+  // Registered by the mapper itself, not only posed on its ring.
+  EXPECT_EQ(stage.metrics.mapper_registered.value_or(stage.metrics.registered), kFewShots)
+      << progress.str();
   EXPECT_FALSE(stage.metrics.initial_pair);
   std::vector<std::string> stages;
   for (const auto& timing : stage.metrics.stages) stages.push_back(timing.name);

@@ -1,5 +1,6 @@
-// Turntable geometry without COLMAP: pair lists, angle lists, scan folders, the ring fit and the
-// turntable calibration (fitted from synthetic poses, stored, reloaded, used to pose again).
+// Turntable geometry without COLMAP: pair lists, angle lists, scan folders, the ring fit, the
+// turntable calibration (fitted from synthetic poses, stored, reloaded, used to pose again) and
+// when a mapper's poses are put on their ring.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "sfm/alignment.h"
 #include "sfm/commands.h"
 #include "sfm/pairs.h"
+#include "sfm/pipeline.h"
 #include "sfm/ring_fit.h"
 #include "sfm/turntable_calibration.h"
 #include "test_support.h"
@@ -216,6 +218,75 @@ TEST(TurntableCalibration, UpsideDownShotsKeepTheirOwnOrientation) {
   const sfm::PoseErrors errors = sfm::compare_poses(posed, poses);
   EXPECT_LT(errors.max_position_error, 1e-9);
   EXPECT_LT(errors.max_rotation_error_deg, 1e-6);
+}
+
+// A mapper's model on a ring at its commanded angles: the model and the scan it came from.
+struct MappedScan {
+  scan::ScanInput input;
+  sfm::Model model;
+};
+
+MappedScan mapped_scan(const std::vector<double>& angles) {
+  MappedScan scan;
+  sfm::Camera camera;
+  camera.id = 1;
+  camera.width = 640;
+  camera.height = 480;
+  camera.params = {800, 800, 320, 240};
+  scan.model.cameras[1] = camera;
+  const std::vector<sfm::Pose> poses = ring_poses(angles, 5.0, 1.5);
+  for (size_t i = 0; i < angles.size(); ++i) {
+    scan::Shot shot;
+    shot.index = static_cast<int>(i);
+    shot.name = std::to_string(i) + ".jpg";
+    shot.commanded_deg = angles[i];
+    scan.input.shots.push_back(shot);
+    sfm::Image image;
+    image.id = static_cast<uint32_t>(i + 1);
+    image.camera_id = 1;
+    image.name = shot.name;
+    image.rotation = Eigen::Quaterniond(poses[i].rotation);
+    image.translation = poses[i].translation;
+    scan.model.images[image.id] = image;
+  }
+  return scan;
+}
+
+TEST(RingPoses, AMappedRingIsUsedAndASlippedShotKeepsTheMappersPoses) {
+  std::string said;
+  sfm::ReconstructOptions options;
+  options.progress = [&said](const std::string& line) { said += line + '\n'; };
+  MappedScan scan = mapped_scan({0, 45, 90, 135, 180, 225, 270, 315});
+  const auto ring = sfm::ring_for_poses(scan.input, scan.model, options);
+  ASSERT_TRUE(ring.has_value()) << said;
+  EXPECT_NEAR(ring->radius, 5.0, 1e-9);
+  EXPECT_LT(ring->max_abs_angle_error_deg, 1e-6);
+  EXPECT_NE(said.find("8 of 8 shots registered"), std::string::npos) << said;
+  EXPECT_NE(said.find("every shot posed on the ring"), std::string::npos) << said;
+
+  // The images put shot 3 two degrees from where the turntable was told to go: it slipped.
+  scan.input.shots[3].commanded_deg = 137;
+  said.clear();
+  EXPECT_FALSE(sfm::ring_for_poses(scan.input, scan.model, options).has_value());
+  EXPECT_NE(said.find("not a turntable ring, the mapper's poses are kept"), std::string::npos)
+      << said;
+
+  scan.input.shots[3].commanded_deg = 135;
+  options.ring_poses = false;  // --mapper-poses
+  EXPECT_FALSE(sfm::ring_for_poses(scan.input, scan.model, options).has_value());
+  options.ring_poses = true;
+  scan.input.shots[3].commanded_deg.reset();  // a plain folder without angles
+  EXPECT_FALSE(sfm::ring_for_poses(scan.input, scan.model, options).has_value());
+}
+
+TEST(RingPoses, TooFewRegisteredShotsMakeNoRing) {
+  std::string said;
+  sfm::ReconstructOptions options;
+  options.progress = [&said](const std::string& line) { said += line + '\n'; };
+  MappedScan scan = mapped_scan({0, 120, 240});
+  scan.model.images.erase(2);
+  EXPECT_FALSE(sfm::ring_for_poses(scan.input, scan.model, options).has_value());
+  EXPECT_NE(said.find("ring: none (fewer than 3 registered images"), std::string::npos) << said;
 }
 
 // The calibration lives beside the machine profile; calibrate refuses a profile that is not there.

@@ -66,26 +66,34 @@ Metrics compute_metrics(const scan::ScanInput& input, const sfm::ReconstructResu
   if (m.registered)
     m.mean_observations_per_image = static_cast<double>(m.observations) / m.registered;
 
+  // The ring and the angle errors are measured on the poses the images gave: the mapper's, when
+  // the final poses were put on its ring.
+  const sfm::Model& measured = result.mapper_model ? *result.mapper_model : result.model;
+  std::map<std::string, const sfm::Image*> measured_by_name;
+  for (const auto& [id, image] : measured.images) measured_by_name[image.name] = &image;
+  if (result.mapper_model) m.mapper_registered = static_cast<int>(measured_by_name.size());
+
   // Shots in capture order; the registered ones feed the ring fit and the reference comparison.
-  std::vector<size_t> registered_shots;
+  std::vector<size_t> registered_shots, measured_shots;
   bool all_angles = true;
   for (const scan::Shot& shot : input.shots) {
     ShotFigures figures;
     figures.name = shot.name;
     figures.commanded_deg = shot.commanded_deg;
     figures.registered = image_by_name.count(shot.name) > 0;
-    if (figures.registered) {
-      registered_shots.push_back(m.shots.size());
+    if (figures.registered) registered_shots.push_back(m.shots.size());
+    if (measured_by_name.count(shot.name)) {
+      measured_shots.push_back(m.shots.size());
       all_angles = all_angles && shot.commanded_deg.has_value();
     }
     m.shots.push_back(figures);
   }
 
-  if (registered_shots.size() >= 3) {
+  if (measured_shots.size() >= 3) {
     std::vector<Eigen::Vector3d> centers;
     std::vector<double> commanded;
-    for (size_t s : registered_shots) {
-      centers.push_back(image_by_name.at(m.shots[s].name)->center());
+    for (size_t s : measured_shots) {
+      centers.push_back(measured_by_name.at(m.shots[s].name)->center());
       if (all_angles) commanded.push_back(*m.shots[s].commanded_deg);
     }
     try {
@@ -95,8 +103,8 @@ Metrics compute_metrics(const scan::ScanInput& input, const sfm::ReconstructResu
       if (all_angles) {
         ring.rms_angle_error_deg = fit.rms_angle_error_deg;
         ring.max_abs_angle_error_deg = fit.max_abs_angle_error_deg;
-        for (size_t k = 0; k < registered_shots.size(); ++k) {
-          ShotFigures& shot = m.shots[registered_shots[k]];
+        for (size_t k = 0; k < measured_shots.size(); ++k) {
+          ShotFigures& shot = m.shots[measured_shots[k]];
           shot.angle_error_deg = fit.angle_sign * fit.angle_error_deg[k];
           shot.measured_deg = *shot.commanded_deg + *shot.angle_error_deg;
         }
@@ -162,6 +170,8 @@ json to_json(const Metrics& m) {
               {"images", m.images},
               {"registered_images", m.registered},
               {"registered_ratio", m.registered_ratio},
+              {"mapper_registered_images",
+               m.mapper_registered ? json(*m.mapper_registered) : json(nullptr)},
               {"points", m.points},
               {"observations", m.observations},
               {"mean_track_length", m.mean_track_length},
@@ -206,6 +216,10 @@ void print_table(const Metrics& m, std::ostream& out) {
   out << fmt::format("{:<34}{}\n", "mode", m.mode);
   out << fmt::format("{:<34}{}/{} ({:.2f})\n", "registered images", m.registered, m.images,
                      m.registered_ratio);
+  if (m.mapper_registered) {
+    out << fmt::format("{:<34}{}/{}\n", "registered by the mapper", *m.mapper_registered,
+                       m.images);
+  }
   out << fmt::format("{:<34}{}\n", "points", m.points);
   out << fmt::format("{:<34}{:.2f}\n", "mean track length", m.mean_track_length);
   out << fmt::format("{:<34}{:.1f}\n", "mean observations per image",

@@ -49,6 +49,8 @@ struct Metrics {
   int images = 0;
   int registered = 0;
   double registered_ratio = 0;
+  // "incremental+ring": how many the mapper registered (the ring poses the others too).
+  std::optional<int> mapper_registered;
   size_t points = 0;
   size_t observations = 0;
   double mean_track_length = 0;
@@ -59,7 +61,8 @@ struct Metrics {
   std::optional<double> mask_kept_fraction;
   std::vector<sfm::StageTiming> stages;
   double total_seconds = 0;
-  std::optional<RingFigures> ring;  // needs >= 3 registered images
+  // Of the mapper's poses when the final ones were put on its ring; needs >= 3 registered images.
+  std::optional<RingFigures> ring;
   std::optional<ReferenceFigures> reference;
   std::vector<ShotFigures> shots;
 };

@@ -15,7 +15,7 @@ add_library(scanhost_sfm STATIC
   pipeline.cpp ring_fit.cpp turntable_calibration.cpp)
 target_include_directories(scanhost_sfm PUBLIC ${SCANHOST_SRC} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(scanhost_sfm PUBLIC scanhost_scan scanhost_util Eigen3::Eigen ${OpenCV_LIBS}
-  PRIVATE SQLite::SQLite3)
+  PRIVATE SQLite::SQLite3 fmt::fmt)
 
 # The figures a photogrammetrist reports: the sparse stage's, and the dense cloud's against a
 # simulated scan's ground-truth mesh.

@@ -48,6 +48,8 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
   sub->add_flag("--uncalibrated", command->uncalibrated, "Ignore any turntable calibration");
   sub->add_flag("!--no-masks", command->masks,
                 "Extract features everywhere, not only on the object");
+  sub->add_flag("!--mapper-poses", command->ring_poses,
+                "Keep the mapper's poses (uncalibrated) instead of posing each shot on its ring");
   sub->add_option("--neighbours", command->neighbours,
                   "Match each image with this many on either side")
       ->check(CLI::Range(1, 1000));

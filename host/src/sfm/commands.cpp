@@ -32,55 +32,6 @@ bool is_inside(const fs::path& path, const fs::path& folder) {
   return mismatch.first == f.end();
 }
 
-// Intrinsics of a COLMAP camera, in the forms a calibration stores.
-scan::CameraIntrinsics intrinsics_of(const Camera& camera) {
-  scan::CameraIntrinsics intrinsics;
-  intrinsics.width = static_cast<int>(camera.width);
-  intrinsics.height = static_cast<int>(camera.height);
-  const std::vector<double>& p = camera.params;
-  switch (camera.model) {
-    case CameraModel::kSimplePinhole:
-      intrinsics.model = "PINHOLE";
-      intrinsics.fx = intrinsics.fy = p[0];
-      intrinsics.cx = p[1];
-      intrinsics.cy = p[2];
-      return intrinsics;
-    case CameraModel::kPinhole:
-      intrinsics.model = "PINHOLE";
-      intrinsics.fx = p[0];
-      intrinsics.fy = p[1];
-      intrinsics.cx = p[2];
-      intrinsics.cy = p[3];
-      return intrinsics;
-    case CameraModel::kSimpleRadial:
-      intrinsics.model = "SIMPLE_RADIAL";
-      intrinsics.fx = intrinsics.fy = p[0];
-      intrinsics.cx = p[1];
-      intrinsics.cy = p[2];
-      intrinsics.k1 = p[3];
-      return intrinsics;
-    default:
-      throw std::runtime_error("camera model " + camera_model_name(camera.model) +
-                               " cannot be stored in a turntable calibration");
-  }
-}
-
-// Component-wise median of the sparse points: a point of the object, robust to stray points.
-Eigen::Vector3d median_point(const Model& model) {
-  Eigen::Vector3d median = Eigen::Vector3d::Zero();
-  if (model.points.empty()) return median;
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> values;
-    for (const auto& [id, point] : model.points) values.push_back(point.xyz[k]);
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    median[k] = values[values.size() / 2];
-  }
-  return median;
-}
-
-// A ring whose residual is this share of its radius is not a turntable ring.
-constexpr double kMaxRingResidualRatio = 0.05;
-
 void print_calibration(const TurntableCalibration& cal, const fs::path& path, std::ostream& out) {
   out << fmt::format("turntable calibration from {} ({} images)\n", cal.source, cal.images);
   out << fmt::format("  camera {} {}x{} fx {:.2f} fy {:.2f} cx {:.2f} cy {:.2f}", cal.camera.model,
@@ -123,34 +74,16 @@ TurntableCalibration calibration_from_reference(const scan::ScanInput& input,
                              "reference poses " + reference_file.string());
 }
 
+// The calibration of the last uncalibrated reconstruction in `ws`: from the mapper's own poses
+// (<ws>/incremental) when it put them on the ring, else from <ws>/sparse.
 TurntableCalibration calibration_from_model(const scan::ScanInput& input, const fs::path& ws) {
-  const fs::path model_dir = ws / "sparse";
+  const fs::path mapper_model = ws / "incremental";
+  const fs::path model_dir = has_binary_model(mapper_model) ? mapper_model : ws / "sparse";
   if (!has_binary_model(model_dir)) {
     throw std::runtime_error("no sparse model in " + model_dir.string() +
                              ": run `scanhost reconstruct` on this input first (uncalibrated)");
   }
-  const Model model = read_binary_model(model_dir);
-  if (model.cameras.size() != 1) throw std::runtime_error("the model has more than one camera");
-  std::map<std::string, const Image*> by_name;
-  for (const auto& [id, image] : model.images) by_name[image.name] = &image;
-  std::vector<Pose> poses;
-  std::vector<double> angles;
-  std::vector<bool> flips;
-  for (const scan::Shot& shot : input.shots) {
-    const auto found = by_name.find(shot.name);
-    if (found == by_name.end() || !shot.commanded_deg) continue;
-    poses.push_back({found->second->rotation.toRotationMatrix(), found->second->translation});
-    angles.push_back(*shot.commanded_deg);
-    flips.push_back(shot.upside_down);
-  }
-  if (poses.size() < 3) {
-    throw std::runtime_error(
-        "fewer than 3 registered images have a commanded angle (give "
-        "--angles for a plain folder)");
-  }
-  return calibrate_turntable(poses, angles, flips, median_point(model),
-                             intrinsics_of(model.cameras.begin()->second),
-                             "model " + model_dir.string());
+  return calibrate_from_model(input, read_binary_model(model_dir), "model " + model_dir.string());
 }
 
 }  // namespace
@@ -179,6 +112,7 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
       workspace_for(command.input, input.is_scan_folder, command.out);
   options.neighbours = command.neighbours;
   options.masks = command.masks;
+  options.ring_poses = command.ring_poses;
   options.threads = command.threads;
   options.colmap = command.colmap;
   options.progress = [&out](const std::string& line) { out << line << std::endl; };

@@ -29,6 +29,7 @@ struct ReconstructCommand {
   std::filesystem::path profile = default_profile();  // the machine the scan was taken on
   bool uncalibrated = false;                          // ignore any turntable calibration
   bool masks = true;
+  bool ring_poses = true;  // uncalibrated, with angles: pose the shots on the mapper's ring
   size_t neighbours = 3;
   int threads = 2;
   std::string colmap = "colmap";

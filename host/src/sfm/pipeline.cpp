@@ -1,5 +1,6 @@
 #include "sfm/pipeline.h"
 
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <fstream>
@@ -27,7 +28,7 @@ void write_lines(const fs::path& path, const std::vector<std::string>& lines) {
 // Removes what an earlier run left in the workspace (only the names this pipeline writes).
 void clear_workspace(const fs::path& workspace) {
   for (const char* name : {"database.db", "image-list.txt", "pairs.txt", "masks", "logs", "mapper",
-                           "posed", "triangulated", "sparse"}) {
+                           "incremental", "posed", "triangulated", "sparse"}) {
     fs::remove_all(workspace / name);
   }
 }
@@ -120,7 +121,74 @@ void copy_model(const fs::path& from, const fs::path& to) {
   }
 }
 
+// Poses every shot at its commanded angle on the ring of `cal`, triangulates the matches at those
+// poses and adjusts the points: <ws>/posed, <ws>/triangulated, then <ws>/sparse.
+void triangulate_on_ring(const TurntableCalibration& cal, const scan::ScanInput& input,
+                         const std::vector<std::string>& names, const DatabaseIds& ids,
+                         ColmapRunner& colmap, const ReconstructOptions& options) {
+  const fs::path& ws = options.workspace;
+  Model posed;
+  Camera camera;
+  camera.id = ids.camera_id;
+  camera.model = camera_model_from_name(cal.camera.model);
+  camera.width = static_cast<uint64_t>(cal.camera.width);
+  camera.height = static_cast<uint64_t>(cal.camera.height);
+  camera.params = colmap_params(cal.camera);
+  posed.cameras[camera.id] = camera;
+  for (size_t i = 0; i < input.shots.size(); ++i) {
+    const Pose pose = cal.pose_at(*input.shots[i].commanded_deg, input.shots[i].upside_down);
+    Image image;
+    image.id = ids.image_of_shot[i];
+    image.camera_id = camera.id;
+    image.name = names[i];
+    image.rotation = Eigen::Quaterniond(pose.rotation);
+    image.translation = pose.translation;
+    posed.images[image.id] = image;
+  }
+  write_text_model(posed, ws / "posed");
+  fs::create_directories(ws / "triangulated");
+  fs::create_directories(ws / "sparse");
+  const std::string threads = std::to_string(options.threads);
+  colmap.run("triangulation", "point_triangulator",
+             concat({"--database_path", (ws / "database.db").string(), "--image_path",
+                     input.image_dir.string(), "--input_path", (ws / "posed").string(),
+                     "--output_path", (ws / "triangulated").string(), "--Mapper.num_threads",
+                     threads},
+                    fixed_intrinsics_flags("Mapper.ba_")));
+  // The turntable gives the poses: the adjustment moves the points only. Freeing the poses
+  // too let the sparse rings drift (temple: rotation errors from 0.25° to 1.9°), because a
+  // single bundle_adjuster pass does not filter outliers and retriangulate as the mapper does.
+  colmap.run("bundle-adjustment", "bundle_adjuster",
+             concat({"--input_path", (ws / "triangulated").string(), "--output_path",
+                     (ws / "sparse").string(), "--BundleAdjustment.refine_extrinsics", "0"},
+                    fixed_intrinsics_flags("BundleAdjustment.")));
+}
+
 }  // namespace
+
+std::optional<TurntableCalibration> ring_for_poses(const scan::ScanInput& input,
+                                                   const Model& mapped,
+                                                   const ReconstructOptions& options) {
+  if (!options.ring_poses || !input.has_angles()) return std::nullopt;
+  try {
+    const TurntableCalibration ring = calibrate_from_model(input, mapped, "the mapper's model");
+    const std::string figures = fmt::format(
+        "{} of {} shots registered, {:.2f} % of the radius off the ring, angles within {:.2f}° "
+        "of the commanded ones",
+        ring.images, input.shots.size(), 100 * ring.ring_rms_residual / ring.radius,
+        ring.max_abs_angle_error_deg);
+    if (ring.ring_rms_residual > kMaxRingResidualRatio * ring.radius ||
+        ring.max_abs_angle_error_deg > kMaxRingAngleErrorDeg) {
+      say(options, "ring: " + figures + ": not a turntable ring, the mapper's poses are kept");
+      return std::nullopt;
+    }
+    say(options, "ring: " + figures + ": every shot posed on the ring");
+    return ring;
+  } catch (const std::exception& e) {
+    say(options, std::string("ring: none (") + e.what() + "), the mapper's poses are kept");
+    return std::nullopt;
+  }
+}
 
 std::vector<double> colmap_params(const scan::CameraIntrinsics& camera) {
   if (camera.model == "SIMPLE_RADIAL") return {camera.fx, camera.cx, camera.cy, camera.k1};
@@ -197,41 +265,7 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
   result.model_dir = ws / "sparse";
   if (options.calibration) {
     result.mode = "calibrated";
-    const TurntableCalibration& cal = *options.calibration;
-    Model posed;
-    Camera camera;
-    camera.id = ids.camera_id;
-    camera.model = camera_model_from_name(cal.camera.model);
-    camera.width = static_cast<uint64_t>(cal.camera.width);
-    camera.height = static_cast<uint64_t>(cal.camera.height);
-    camera.params = colmap_params(cal.camera);
-    posed.cameras[camera.id] = camera;
-    for (size_t i = 0; i < input.shots.size(); ++i) {
-      const Pose pose = cal.pose_at(*input.shots[i].commanded_deg, input.shots[i].upside_down);
-      Image image;
-      image.id = ids.image_of_shot[i];
-      image.camera_id = camera.id;
-      image.name = names[i];
-      image.rotation = Eigen::Quaterniond(pose.rotation);
-      image.translation = pose.translation;
-      posed.images[image.id] = image;
-    }
-    write_text_model(posed, ws / "posed");
-    fs::create_directories(ws / "triangulated");
-    fs::create_directories(result.model_dir);
-    colmap.run(
-        "triangulation", "point_triangulator",
-        concat({"--database_path", database.string(), "--image_path", input.image_dir.string(),
-                "--input_path", (ws / "posed").string(), "--output_path",
-                (ws / "triangulated").string(), "--Mapper.num_threads", threads},
-               fixed_intrinsics_flags("Mapper.ba_")));
-    // The turntable gives the poses: the adjustment moves the points only. Freeing the poses
-    // too let the sparse rings drift (temple: rotation errors from 0.25° to 1.9°), because a
-    // single bundle_adjuster pass does not filter outliers and retriangulate as the mapper does.
-    colmap.run("bundle-adjustment", "bundle_adjuster",
-               concat({"--input_path", (ws / "triangulated").string(), "--output_path",
-                       result.model_dir.string(), "--BundleAdjustment.refine_extrinsics", "0"},
-                      fixed_intrinsics_flags("BundleAdjustment.")));
+    triangulate_on_ring(*options.calibration, input, names, ids, colmap, options);
     result.model = read_binary_model(result.model_dir);
   } else {
     result.mode = "incremental";
@@ -281,18 +315,29 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
                         "angles.");
     }
     const fs::path best = pick_mapper_model(ws / "mapper");
+    const fs::path mapped = ws / "incremental";
     if (known_camera) {
-      copy_model(best, result.model_dir);
+      copy_model(best, mapped);
     } else {
       // COLMAP's mapper keeps the principal point at the image centre; a real one is often
       // pixels away, which tilts every camera by as much (0.7° on Middlebury's temple). A last
       // bundle adjustment that frees it removes that error.
-      fs::create_directories(result.model_dir);
+      fs::create_directories(mapped);
       colmap.run("refinement", "bundle_adjuster",
-                 {"--input_path", best.string(), "--output_path", result.model_dir.string(),
+                 {"--input_path", best.string(), "--output_path", mapped.string(),
                   "--BundleAdjustment.refine_principal_point", "1"});
     }
-    result.model = read_binary_model(result.model_dir);
+    Model mapper_model = read_binary_model(mapped);
+    result.ring = ring_for_poses(input, mapper_model, options);
+    if (result.ring) {
+      result.mode = "incremental+ring";
+      triangulate_on_ring(*result.ring, input, names, ids, colmap, options);
+      result.mapper_model = std::move(mapper_model);
+      result.model = read_binary_model(result.model_dir);
+    } else {
+      copy_model(mapped, result.model_dir);
+      result.model = std::move(mapper_model);
+    }
   }
   result.stages = colmap.timings();
   return result;

@@ -2,7 +2,9 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -52,6 +54,52 @@ Eigen::Matrix3d rotation_from_json(const json& rows) {
   return m;
 }
 
+// Intrinsics of a COLMAP camera, in the forms a calibration stores.
+scan::CameraIntrinsics intrinsics_of(const Camera& camera) {
+  scan::CameraIntrinsics intrinsics;
+  intrinsics.width = static_cast<int>(camera.width);
+  intrinsics.height = static_cast<int>(camera.height);
+  const std::vector<double>& p = camera.params;
+  switch (camera.model) {
+    case CameraModel::kSimplePinhole:
+      intrinsics.model = "PINHOLE";
+      intrinsics.fx = intrinsics.fy = p[0];
+      intrinsics.cx = p[1];
+      intrinsics.cy = p[2];
+      return intrinsics;
+    case CameraModel::kPinhole:
+      intrinsics.model = "PINHOLE";
+      intrinsics.fx = p[0];
+      intrinsics.fy = p[1];
+      intrinsics.cx = p[2];
+      intrinsics.cy = p[3];
+      return intrinsics;
+    case CameraModel::kSimpleRadial:
+      intrinsics.model = "SIMPLE_RADIAL";
+      intrinsics.fx = intrinsics.fy = p[0];
+      intrinsics.cx = p[1];
+      intrinsics.cy = p[2];
+      intrinsics.k1 = p[3];
+      return intrinsics;
+    default:
+      throw std::runtime_error("camera model " + camera_model_name(camera.model) +
+                               " cannot be stored in a turntable calibration");
+  }
+}
+
+// Component-wise median of the sparse points: a point of the object, robust to stray points.
+Eigen::Vector3d median_point(const Model& model) {
+  Eigen::Vector3d median = Eigen::Vector3d::Zero();
+  if (model.points.empty()) return median;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> values;
+    for (const auto& [id, point] : model.points) values.push_back(point.xyz[k]);
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    median[k] = values[values.size() / 2];
+  }
+  return median;
+}
+
 }  // namespace
 
 Pose TurntableCalibration::pose_at(double commanded_deg, bool upside_down) const {
@@ -82,6 +130,7 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
   cal.radius = ring.radius;
   cal.ring_rms_residual = ring.rms_residual;
   cal.rms_angle_error_deg = ring.rms_angle_error_deg;
+  cal.max_abs_angle_error_deg = ring.max_abs_angle_error_deg;
   // Put z on the camera's side of the object; angles about a flipped axis change sign.
   const bool flip = (ring.center - object_center).dot(ring.axis) < 0;
   const Eigen::Vector3d z = flip ? -ring.axis : ring.axis;
@@ -106,6 +155,30 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
   return cal;
 }
 
+TurntableCalibration calibrate_from_model(const scan::ScanInput& input, const Model& model,
+                                          const std::string& source) {
+  if (model.cameras.size() != 1) throw std::runtime_error("the model has more than one camera");
+  std::map<std::string, const Image*> by_name;
+  for (const auto& [id, image] : model.images) by_name[image.name] = &image;
+  std::vector<Pose> poses;
+  std::vector<double> angles;
+  std::vector<bool> flips;
+  for (const scan::Shot& shot : input.shots) {
+    const auto found = by_name.find(shot.name);
+    if (found == by_name.end() || !shot.commanded_deg) continue;
+    poses.push_back({found->second->rotation.toRotationMatrix(), found->second->translation});
+    angles.push_back(*shot.commanded_deg);
+    flips.push_back(shot.upside_down);
+  }
+  if (poses.size() < 3) {
+    throw std::runtime_error(
+        "fewer than 3 registered images have a commanded angle (give "
+        "--angles for a plain folder)");
+  }
+  return calibrate_turntable(poses, angles, flips, median_point(model),
+                             intrinsics_of(model.cameras.begin()->second), source);
+}
+
 std::filesystem::path calibration_path_for_profile(const std::filesystem::path& profile) {
   std::filesystem::path path = profile;
   return path.replace_extension(".calibration.json");
@@ -123,7 +196,8 @@ void save_calibration(const TurntableCalibration& cal, const std::filesystem::pa
         {"height", cal.height},
         {"angle_sign", cal.angle_sign},
         {"rms_residual", cal.ring_rms_residual},
-        {"rms_angle_error_deg", cal.rms_angle_error_deg}}},
+        {"rms_angle_error_deg", cal.rms_angle_error_deg},
+        {"max_abs_angle_error_deg", cal.max_abs_angle_error_deg}}},
       {"rotation_at_zero", matrix_json(cal.rotation_at_zero)},
   };
   if (cal.upside_down_at_zero) doc["upside_down_at_zero"] = matrix_json(*cal.upside_down_at_zero);
@@ -155,6 +229,7 @@ TurntableCalibration load_calibration(const std::filesystem::path& path) {
     cal.angle_sign = ring.at("angle_sign").get<int>();
     cal.ring_rms_residual = ring.value("rms_residual", 0.0);
     cal.rms_angle_error_deg = ring.value("rms_angle_error_deg", 0.0);
+    cal.max_abs_angle_error_deg = ring.value("max_abs_angle_error_deg", 0.0);
     cal.rotation_at_zero = rotation_from_json(doc.at("rotation_at_zero"));
     if (doc.contains("upside_down_at_zero")) {
       cal.upside_down_at_zero = rotation_from_json(doc.at("upside_down_at_zero"));

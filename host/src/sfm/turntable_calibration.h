@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scan/scan_folder.h"
+#include "sfm/colmap_model.h"
 #include "sfm/pose.h"
 
 namespace sfm {
@@ -28,6 +29,7 @@ struct TurntableCalibration {
   std::optional<Eigen::Matrix3d> upside_down_at_zero;
   double ring_rms_residual = 0;    // of the centres it was fitted from, from the ring
   double rms_angle_error_deg = 0;  // of those centres, against their commanded angles
+  double max_abs_angle_error_deg = 0;
   int images = 0;                  // how many posed shots it was fitted from
   std::string source;              // what it was fitted from
 
@@ -46,6 +48,16 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
                                          const Eigen::Vector3d& object_center,
                                          const scan::CameraIntrinsics& camera,
                                          const std::string& source);
+
+// The calibration of a structure-from-motion model: its registered shots with commanded angles,
+// the median of its points as the object's centre, its camera. Throws std::runtime_error for
+// fewer than 3 such shots or a camera model a calibration cannot hold, std::invalid_argument
+// when the centres make no ring.
+TurntableCalibration calibrate_from_model(const scan::ScanInput& input, const Model& model,
+                                          const std::string& source);
+
+// Centres further off their ring than this share of its radius are not a turntable ring.
+constexpr double kMaxRingResidualRatio = 0.05;
 
 // Where a machine's calibration is stored: beside its profile, <profile stem>.calibration.json
 // (mechanics/profile/turntable.toml: mechanics/profile/turntable.calibration.json).
