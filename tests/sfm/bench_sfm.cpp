@@ -88,6 +88,10 @@ void print(const std::string& prefix, const report::Metrics& m, double seconds) 
             << prefix << "_registered=" << m.registered << '\n'
             << prefix << "_points=" << m.points << '\n'
             << prefix << "_reprojection_px=" << m.mean_reprojection_error_px << '\n';
+  // Posed on the mapper's ring: how many the mapper itself registered.
+  if (m.mapper_registered) {
+    std::cout << prefix << "_mapper_registered=" << *m.mapper_registered << '\n';
+  }
 }
 
 }  // namespace

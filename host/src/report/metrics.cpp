@@ -217,8 +217,7 @@ void print_table(const Metrics& m, std::ostream& out) {
   out << fmt::format("{:<34}{}/{} ({:.2f})\n", "registered images", m.registered, m.images,
                      m.registered_ratio);
   if (m.mapper_registered) {
-    out << fmt::format("{:<34}{}/{}\n", "registered by the mapper", *m.mapper_registered,
-                       m.images);
+    out << fmt::format("{:<34}{}/{}\n", "registered by the mapper", *m.mapper_registered, m.images);
   }
   out << fmt::format("{:<34}{}\n", "points", m.points);
   out << fmt::format("{:<34}{:.2f}\n", "mean track length", m.mean_track_length);

@@ -149,12 +149,12 @@ void triangulate_on_ring(const TurntableCalibration& cal, const scan::ScanInput&
   fs::create_directories(ws / "triangulated");
   fs::create_directories(ws / "sparse");
   const std::string threads = std::to_string(options.threads);
-  colmap.run("triangulation", "point_triangulator",
-             concat({"--database_path", (ws / "database.db").string(), "--image_path",
-                     input.image_dir.string(), "--input_path", (ws / "posed").string(),
-                     "--output_path", (ws / "triangulated").string(), "--Mapper.num_threads",
-                     threads},
-                    fixed_intrinsics_flags("Mapper.ba_")));
+  colmap.run(
+      "triangulation", "point_triangulator",
+      concat({"--database_path", (ws / "database.db").string(), "--image_path",
+              input.image_dir.string(), "--input_path", (ws / "posed").string(), "--output_path",
+              (ws / "triangulated").string(), "--Mapper.num_threads", threads},
+             fixed_intrinsics_flags("Mapper.ba_")));
   // The turntable gives the poses: the adjustment moves the points only. Freeing the poses
   // too let the sparse rings drift (temple: rotation errors from 0.25° to 1.9°), because a
   // single bundle_adjuster pass does not filter outliers and retriangulate as the mapper does.

@@ -4,7 +4,7 @@
 // triangulation and bundle adjustment. With commanded angles, the mapper's result is itself
 // fitted with a ring and every shot posed on it: the turntable's one rotation axis and the
 // stepper's angles are stronger than each view's own pose (Middlebury's temple: 0.31-0.56° max
-// rotation error from the mapper, 0.19-0.43° on its ring).
+// rotation error from the mapper, 0.19-0.31° on its ring).
 //
 // Workspace layout: database.db, image-list.txt, pairs.txt, masks/, logs/<stage>.log, mapper/
 // (the mapper's models) and incremental/ (the one kept, principal point refined), posed/ +
@@ -28,8 +28,8 @@ namespace sfm {
 struct ReconstructOptions {
   std::filesystem::path workspace;                  // created; earlier results in it are replaced
   std::optional<TurntableCalibration> calibration;  // poses from the commanded angles
-  size_t neighbours = 3;  // each shot is matched with this many on either side in angle
-  bool masks = true;      // object masks from the background
+  size_t neighbours = 3;   // each shot is matched with this many on either side in angle
+  bool masks = true;       // object masks from the background
   bool ring_poses = true;  // incremental with commanded angles: pose the shots on the fitted ring
   MaskOptions mask_options;
   int threads = 2;                   // for COLMAP's extraction, matching and mapping; -1: all cores

@@ -30,8 +30,8 @@ struct TurntableCalibration {
   double ring_rms_residual = 0;    // of the centres it was fitted from, from the ring
   double rms_angle_error_deg = 0;  // of those centres, against their commanded angles
   double max_abs_angle_error_deg = 0;
-  int images = 0;                  // how many posed shots it was fitted from
-  std::string source;              // what it was fitted from
+  int images = 0;      // how many posed shots it was fitted from
+  std::string source;  // what it was fitted from
 
   // The camera's pose in the turntable frame at a commanded angle; upside_down turns the camera
   // 180° about its optical axis.
