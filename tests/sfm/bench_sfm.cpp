@@ -41,9 +41,16 @@ report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, b
   fs::remove_all(ws);
   fs::create_directories(ws / "mapper");
   const std::string db = (ws / "database.db").string(), images = input.image_dir.string();
-  std::vector<std::string> extract = {"--database_path", db, "--image_path", images,
-                                      "--ImageReader.single_camera", "1", "--SiftExtraction.use_gpu",
-                                      "0", "--SiftExtraction.num_threads", "2"};
+  std::vector<std::string> extract = {"--database_path",
+                                      db,
+                                      "--image_path",
+                                      images,
+                                      "--ImageReader.single_camera",
+                                      "1",
+                                      "--SiftExtraction.use_gpu",
+                                      "0",
+                                      "--SiftExtraction.num_threads",
+                                      "2"};
   if (masked) {
     std::vector<std::string> names;
     for (const scan::Shot& shot : input.shots) names.push_back(shot.name);

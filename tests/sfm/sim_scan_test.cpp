@@ -50,8 +50,8 @@ TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
   ASSERT_TRUE(m.ring && m.ring->max_abs_angle_error_deg) << table.str();
   ASSERT_TRUE(m.reference) << table.str();
   // Measured 0.08-0.11° max (0.04-0.05° RMS); rotations 0.03° posed on the ring (0.14° with the
-  // mapper's poses), reprojection 0.66 px on the ring (0.45 px). Fewer shots do worse: each feature is
-  // seen by fewer views, and SIFT's positions are biased by shading that stays put while the
+  // mapper's poses), reprojection 0.66 px on the ring (0.45 px). Fewer shots do worse: each feature
+  // is seen by fewer views, and SIFT's positions are biased by shading that stays put while the
   // object turns under the fixed light (24 shots of the vase, a surface of revolution: 0.23-0.31°;
   // 80 shots of it: 0.13°).
   EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.2) << table.str();
