@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "board/board_client.h"
-#include "serial/pty_port.h"
 #include "sim/simulator.h"
+#include "sim_host.h"
 
 namespace {
 
@@ -35,12 +35,7 @@ class RealBinaryMode : public ::testing::Test {
   std::string elf_;
 };
 
-struct Host {
-  explicit Host(const std::string& port_name)
-      : port(serial::open_port(port_name, 115200)), client(*port) {}
-  std::unique_ptr<serial::ByteStream> port;
-  board::BoardClient client;
-};
+using sim_test::Host;
 
 TEST_F(RealBinaryMode, MovesThePlatterToTheCommandedAngle) {
   sim::Simulator simulator(options());
@@ -61,28 +56,14 @@ TEST_F(RealBinaryMode, MovesThePlatterToTheCommandedAngle) {
   }
 }
 
-// D6 pulled low mid-move: the real firmware stops the platter and reports alarm 1.
+// D6 pulled low mid-move: the real firmware stops the platter, reports alarm 1 and refuses
+// CLEAR until the button is released.
 TEST_F(RealBinaryMode, EstopStopsTheMoveAndIsReported) {
   sim::Simulator simulator(options());
   simulator.start();
   Host host(simulator.device());
   host.client.wait_for_boot(5000);
-  host.client.command("MOVE deg=180");
-  std::this_thread::sleep_for(500ms);
-  simulator.set_estop(true);
-  const board::BoardLine alarm = host.client.wait_event("@alarm", std::nullopt, 5000);
-  EXPECT_EQ(alarm.get_int("code"), 1) << alarm.raw;
-  std::this_thread::sleep_for(200ms);
-  const sim::SimStats stopped = simulator.stats();
-  EXPECT_TRUE(stopped.estop);
-  EXPECT_GT(stopped.platter_deg, 1.0);
-  EXPECT_LT(stopped.platter_deg, 170.0) << "the move was cut short";
-  std::this_thread::sleep_for(300ms);
-  EXPECT_EQ(simulator.stats().commanded_steps, stopped.commanded_steps) << "no step after the alarm";
-  EXPECT_NEAR(simulator.stats().platter_deg, stopped.platter_deg, 0.5) << "the free platter coasts little";
-  simulator.set_estop(false);
-  std::this_thread::sleep_for(200ms);
-  EXPECT_EQ(host.client.command("CLEAR").word, "ok");
+  sim_test::expect_estop_stops_the_move(simulator, host, 500ms);
 }
 
 // The chip's EEPROM in a file: a SAVE is there when the simulator starts again.

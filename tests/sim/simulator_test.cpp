@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "board/board_client.h"
-#include "serial/pty_port.h"
 #include "sim/simulator.h"
+#include "sim_host.h"
 
 namespace {
 
@@ -24,13 +24,7 @@ sim::SimOptions base_options() {
   return o;
 }
 
-// A host connected to the simulator the way scanhost connects to a board.
-struct Host {
-  explicit Host(const std::string& port_name)
-      : port(serial::open_port(port_name, 115200)), client(*port) {}
-  std::unique_ptr<serial::ByteStream> port;
-  board::BoardClient client;
-};
+using sim_test::Host;
 
 // The angle the firmware meant, from the MOVE's @done.
 double move_and_wait(board::BoardClient& client, double deg, int timeout_ms = 20000) {
@@ -215,28 +209,7 @@ TEST(Simulator, EstopStopsTheMoveAndIsReported) {
   simulator.start();
   Host host(simulator.device());
   host.client.wait_for_boot(5000);
-  host.client.command("MOVE deg=180");
-  std::this_thread::sleep_for(300ms);
-  simulator.set_estop(true);
-  const board::BoardLine alarm = host.client.wait_event("@alarm", std::nullopt, 5000);
-  EXPECT_EQ(alarm.get_int("code"), 1) << alarm.raw;
-  std::this_thread::sleep_for(200ms);
-  const sim::SimStats stopped = simulator.stats();
-  EXPECT_TRUE(stopped.estop);
-  EXPECT_GT(stopped.platter_deg, 1.0);
-  EXPECT_LT(stopped.platter_deg, 170.0) << "the move was cut short";
-  std::this_thread::sleep_for(300ms);
-  EXPECT_EQ(simulator.stats().commanded_steps, stopped.commanded_steps) << "no step after the alarm";
-  EXPECT_NEAR(simulator.stats().platter_deg, stopped.platter_deg, 0.5) << "the free platter coasts little";
-  try {
-    host.client.command("CLEAR");
-    ADD_FAILURE() << "CLEAR accepted while the e-stop is pressed";
-  } catch (const board::BoardError& e) {
-    EXPECT_EQ(e.code(), 11) << e.what();
-  }
-  simulator.set_estop(false);
-  std::this_thread::sleep_for(200ms);  // the firmware's 20 ms debounce, at speed 4
-  EXPECT_EQ(host.client.command("CLEAR").word, "ok");
+  sim_test::expect_estop_stops_the_move(simulator, host, 300ms);
 }
 
 // The scheduled press (--estop-at): the alarm comes at its simulated time, the button is
