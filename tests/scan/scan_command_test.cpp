@@ -7,30 +7,24 @@
 
 #include "app/board_command.h"
 #include "fake_turntable.h"
+#include "test_files.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("scan_command_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return scan_test::fresh_dir("scan_command", name);
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using scan_test::read_text;
 
 struct Outcome {
   int status;
   std::string out, err;
 };
 
-Outcome scan(const app::ScanRequest& request, fakes::FakeTurntable& board, fakes::CameraFaults faults = {},
-         std::function<bool()> stop = nullptr) {
+Outcome scan(const app::ScanRequest& request, fakes::FakeTurntable& board,
+             fakes::CameraFaults faults = {}, std::function<bool()> stop = nullptr) {
   app::ScanParts parts;
   parts.link = fakes::fake_link(board);
   parts.camera = std::make_unique<fakes::FakeCamera>(board, faults);
@@ -56,17 +50,20 @@ TEST(ScanCommand, ScansIntoTheFolderWithALogAndASummary) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("scan complete: 8/8 shots"), std::string::npos) << run.out;
   EXPECT_NE(read_text(dir / "scan.log").find("shot 7 at 315.000°"), std::string::npos);
-  EXPECT_NE(read_text(dir / "scan.json").find("\"board\": \"fw=fake-1.0 proto=1\""), std::string::npos);
+  EXPECT_NE(read_text(dir / "scan.json").find("\"board\": \"fw=fake-1.0 proto=1\""),
+            std::string::npos);
   EXPECT_TRUE(fs::is_regular_file(dir / "images/0007.jpg"));
 }
 
 TEST(ScanCommand, InterruptedScanSaysHowToResumeAndResumeFinishesIt) {
   const fs::path dir = fresh_dir("resume");
   fakes::FakeTurntable board;
-  const Outcome first = scan(request(dir, 8), board, {}, [&] { return fs::exists(dir / "images/0003.jpg"); });
+  const Outcome first =
+      scan(request(dir, 8), board, {}, [&] { return fs::exists(dir / "images/0003.jpg"); });
   ASSERT_EQ(first.status, 130) << first.err;
   EXPECT_NE(first.out.find("scan interrupted: 4/8"), std::string::npos) << first.out;
-  EXPECT_NE(first.out.find("scanhost scan --resume " + dir.string()), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("scanhost scan --resume " + dir.string()), std::string::npos)
+      << first.out;
 
   app::ScanRequest resume;
   resume.resume = dir.string();

@@ -7,14 +7,13 @@
 
 #include "fake_turntable.h"
 #include "scan/scan_folder.h"
+#include "test_files.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("scan_loop_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return scan_test::fresh_dir("scan_loop", name);
 }
 
 capture::TurntableOptions fast() {
@@ -143,7 +142,8 @@ TEST(ScanLoop, CameraThatNeverAnswersFailsTheShotAndStopsTheMotor) {
     capture::run_capture(folder, turntable, camera, options);
     FAIL() << "a camera that never answers must fail the scan";
   } catch (const capture::ShotFailed& e) {
-    EXPECT_NE(std::string(e.what()).find("no usable image after 3 tries"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no usable image after 3 tries"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("no answer"), std::string::npos) << e.what();
   }
   EXPECT_EQ(camera.captures(), 3);

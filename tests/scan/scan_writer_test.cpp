@@ -7,22 +7,16 @@
 
 #include "fake_turntable.h"
 #include "scan/scan_folder.h"
+#include "test_files.h"
 
 namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("scan_writer_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return scan_test::fresh_dir("scan_writer", name);
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using scan_test::read_text;
 
 capture::ScanManifest manifest(int images) {
   capture::ScanManifest m;
@@ -60,7 +54,8 @@ TEST(ScanWriter, WritesAFolderTheReconstructionReads) {
 }
 
 TEST(ScanWriter, Sha256MatchesTheStandardVector) {
-  EXPECT_EQ(capture::sha256_hex("abc", 3), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(capture::sha256_hex("abc", 3),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
 TEST(ScanWriter, RefusesToOverwriteAFolder) {
