@@ -77,6 +77,9 @@ TEST(Middlebury, TempleUncalibratedThenCalibratedFromItsOwnRun) {
   std::ostringstream out, err;
   ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
   EXPECT_NE(out.str().find("ring radius"), std::string::npos) << out.str();
+  // Fitted from the mapper's own poses (incremental/): the ring-posed sparse/ would fit exactly.
+  const sfm::TurntableCalibration fitted = sfm::load_calibration(*calibrate.calibration);
+  EXPECT_GT(fitted.ring_rms_residual, 1e-4 * fitted.radius) << out.str();
 
   sfm::ReconstructCommand calibrated = command_for(temple, dir.path() / "calibrated");
   calibrated.calibration = *calibrate.calibration;

@@ -20,6 +20,16 @@ std::optional<std::filesystem::path> optional_path(const std::string& text) {
 struct PathOptions {
   std::string out, angles, ground_truth, calibration;
   std::string profile = default_profile().string();
+
+  // Into a ReconstructCommand or a CalibrateCommand: both have these five paths.
+  template <class Command>
+  void apply_to(Command& command) const {
+    command.out = optional_path(out);
+    command.angles = optional_path(angles);
+    command.ground_truth = optional_path(ground_truth);
+    command.calibration = optional_path(calibration);
+    command.profile = profile;
+  }
 };
 
 }  // namespace
@@ -68,11 +78,7 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
   sub->add_option("--dbscan-min-points", command->dbscan_min_points, "DBSCAN MinPts")
       ->check(CLI::Range(2, 100000));
   sub->callback([command, paths, exit_code] {
-    command->out = optional_path(paths->out);
-    command->angles = optional_path(paths->angles);
-    command->ground_truth = optional_path(paths->ground_truth);
-    command->calibration = optional_path(paths->calibration);
-    command->profile = paths->profile;
+    paths->apply_to(*command);
     *exit_code = run_reconstruct(*command, std::cout, std::cerr);
   });
 }
@@ -96,11 +102,7 @@ void add_calibrate_command(CLI::App& app, int* exit_code) {
   sub->add_option("--profile", paths->profile,
                   "Machine profile it belongs to (default " + paths->profile + ")");
   sub->callback([command, paths, exit_code] {
-    command->out = optional_path(paths->out);
-    command->angles = optional_path(paths->angles);
-    command->ground_truth = optional_path(paths->ground_truth);
-    command->calibration = optional_path(paths->calibration);
-    command->profile = paths->profile;
+    paths->apply_to(*command);
     *exit_code = run_calibrate(*command, std::cout, std::cerr);
   });
 }
