@@ -47,6 +47,7 @@ FakeTurntable::FakeTurntable() : random_(seed), start_(Clock::now()) { boot(); }
 void FakeTurntable::boot(bool banner) {
   offset_ = true_angle();  // the firmware counts from where the platter happens to be
   from_ = to_ = offset_;
+  held_ = false;
   move_end_ = 0;
   spin_deg_s_ = 0;
   done_seq_.reset();
@@ -59,13 +60,14 @@ void FakeTurntable::boot(bool banner) {
 double FakeTurntable::true_angle() {
   const double t = std::chrono::duration<double>(Clock::now() - start_).count();
   if (spin_deg_s_ != 0) return spin_from_ + spin_deg_s_ * (t - spin_since_);
+  if (held_) return from_;
   if (t >= move_end_ || move_end_ <= move_start_) return to_;
   return from_ + (to_ - from_) * (t - move_start_) / (move_end_ - move_start_);
 }
 
 void FakeTurntable::advance() {
   const double t = std::chrono::duration<double>(Clock::now() - start_).count();
-  if (done_seq_ && t >= move_end_ + settle_ms / 1000.0) {
+  if (done_seq_ && !held_ && t >= move_end_ + settle_ms / 1000.0) {
     emit("@done", done_seq_, "pos=0 deg=" + milli(reported(to_)));
     done_seq_.reset();
   }
@@ -100,6 +102,15 @@ void FakeTurntable::write(const std::string& bytes) {
     const double roll = std::uniform_real_distribution<double>(0, 1)(random_);
     if (roll < byte_fault_rate / 2) continue;
     if (roll < byte_fault_rate) c = static_cast<char>(c ^ 0x10);
+    if (c == proto::kRealtimeResume) {  // cycle start: a held move begins now
+      ++resumes_;
+      if (held_) {
+        held_ = false;
+        move_start_ = std::chrono::duration<double>(Clock::now() - start_).count();
+        move_end_ = move_start_ + held_duration_;
+      }
+      continue;
+    }
     switch (reader_.feed(c)) {
       case proto::FeedResult::kPending: break;
       case proto::FeedResult::kError: emit("err", std::nullopt, "code=2 msg=bad_line"); break;
@@ -131,7 +142,8 @@ void FakeTurntable::execute(const proto::Line& line) {
   if (verb == "INFO") return reply("ok", line, "proto=1 fw=fake-1.0");
   if (verb == "STATUS") {
     const bool busy = spin_deg_s_ != 0 || (done_seq_ && t < move_end_ + settle_ms / 1000.0) || t < move_end_;
-    return reply("ok", line, std::string("state=") + (busy ? "moving" : "idle") + " deg=" + milli(reported(true_angle())));
+    const char* state = held_ ? "hold" : busy ? "moving" : "idle";
+    return reply("ok", line, std::string("state=") + state + " deg=" + milli(reported(true_angle())));
   }
   if (verb == "MOVE" || verb == "HOME") {
     if (spin_deg_s_ != 0) return reply("err", line, "code=12 msg=wrong_state");
@@ -154,6 +166,8 @@ void FakeTurntable::execute(const proto::Line& line) {
                                  : distance / speed_deg_s + speed_deg_s / accel_deg_s2;
     }
     move_end_ = t + duration;
+    held_ = verb == "MOVE" && commands_ - 1 == hold_at_command;
+    held_duration_ = duration;
     motion_seconds_ += duration + settle_ms / 1000.0;
     done_seq_ = line.seq;
     ++moves_;
@@ -167,6 +181,7 @@ void FakeTurntable::execute(const proto::Line& line) {
   }
   if (verb == "STOP") {
     from_ = to_ = true_angle();
+    held_ = false;
     spin_deg_s_ = 0;
     move_end_ = t;
     return reply("ok", line, "");

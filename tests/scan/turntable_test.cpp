@@ -99,6 +99,21 @@ TEST(Turntable, ResetWhoseBootLineIsLostIsNoticedBySession) {
   EXPECT_EQ(turntable.firmware_resets(), 1) << "the new session is the board's now";
 }
 
+// A feed hold nobody asked for (a damaged byte that became `!`): the STATUS poll finds the move
+// paused and `~` resumes it; the MOVE is not sent again.
+TEST(Turntable, UnaskedFeedHoldIsResumed) {
+  fakes::FakeTurntable board;
+  board.hold_at_command = 2;  // INFO, SESSION, then this MOVE is held
+  LogCapture log;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  EXPECT_NEAR(turntable.move_to(90), 90, 1e-9);
+  EXPECT_NEAR(board.true_angle(), 90, 1e-9);
+  EXPECT_EQ(board.resumes_seen(), 1);
+  EXPECT_EQ(board.moves_executed(), 1) << "resumed, not moved again";
+  EXPECT_NE(log.text().find("feed hold nobody asked for"), std::string::npos) << log.text();
+}
+
 TEST(Turntable, VanishedPortIsReopenedAndTheMoveRepeated) {
   fakes::FakeTurntable board;
   board.vanish_at_command = 3;  // the second MOVE
