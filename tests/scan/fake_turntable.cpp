@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <thread>
+#include <utility>
 
 #include "capture/scan_writer.h"
 #include "protocol/fixed.h"
@@ -104,11 +105,16 @@ void FakeTurntable::write(const std::string& bytes) {
     if (roll < byte_fault_rate) c = static_cast<char>(c ^ 0x10);
     if (c == proto::kRealtimeResume) {  // cycle start: a held move begins now
       ++resumes_;
-      if (held_) {
-        held_ = false;
-        move_start_ = std::chrono::duration<double>(Clock::now() - start_).count();
+      const double now = std::chrono::duration<double>(Clock::now() - start_).count();
+      if (held_ && held_spin_deg_s_ != 0) {
+        spin_from_ = from_;
+        spin_since_ = next_pos_ = now;
+        spin_deg_s_ = held_spin_deg_s_;
+      } else if (held_) {
+        move_start_ = now;
         move_end_ = move_start_ + held_duration_;
       }
+      held_ = false;
       continue;
     }
     switch (reader_.feed(c)) {
@@ -168,15 +174,21 @@ void FakeTurntable::execute(const proto::Line& line) {
     move_end_ = t + duration;
     held_ = verb == "MOVE" && commands_ - 1 == hold_at_command;
     held_duration_ = duration;
+    held_spin_deg_s_ = 0;
     motion_seconds_ += duration + settle_ms / 1000.0;
     done_seq_ = line.seq;
     ++moves_;
     return reply("ok", line, verb == "MOVE" ? "session=" + std::to_string(session_) : "");
   }
   if (verb == "SPIN") {
-    spin_from_ = true_angle();
+    spin_from_ = from_ = to_ = true_angle();
     spin_since_ = next_pos_ = t;
     spin_deg_s_ = 6 * std::strtod(field_text(line.find(PROTO_STR("rpm"))).c_str(), nullptr);
+    held_spin_deg_s_ = 0;
+    if (commands_ - 1 == hold_at_command) {  // no `@pos` and no turning until `~`
+      held_ = true;
+      std::swap(held_spin_deg_s_, spin_deg_s_);
+    }
     return reply("ok", line, "");
   }
   if (verb == "STOP") {

@@ -29,8 +29,8 @@ class FakeTurntable : public serial::ByteStream {
   bool quiet_reset = false;    // that restart's `@boot` is lost on the line
   int vanish_at_command = -1;  // the port vanishes when this command arrives
   int vanished_opens = 3;      // opens that fail before it is back
-  // A damaged byte turned into `!` right after this MOVE (0-based command count): the move
-  // waits in a feed hold, reported by STATUS, until `~` arrives.
+  // A damaged byte turned into `!` right after this MOVE or SPIN (0-based command count): the
+  // motion waits in a feed hold, reported by STATUS, until `~` arrives.
   int hold_at_command = -1;
   bool has_home_switch = true;
   unsigned seed = 1;
@@ -74,8 +74,9 @@ class FakeTurntable : public serial::ByteStream {
   int moves_ = 0;
   double motion_seconds_ = 0;
   bool vanished_ = false;
-  bool held_ = false;         // a move accepted but paused before it started
-  double held_duration_ = 0;  // how long that move takes once resumed
+  bool held_ = false;         // a motion accepted but paused before it started
+  double held_duration_ = 0;  // how long a held move takes once resumed
+  double held_spin_deg_s_ = 0;  // the speed of a held spin
   int resumes_ = 0;
   int failed_opens_ = 0;
 };

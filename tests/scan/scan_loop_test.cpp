@@ -172,4 +172,23 @@ TEST(ScanLoop, ContinuousModeShootsAtEvenlySpacedPositionEvents) {
   EXPECT_NEAR(board.true_angle(), stopped, 1e-9) << "the platter stops after the last shot";
 }
 
+// A feed hold nobody asked for while spinning: no `@pos` comes, so the host asks STATUS, resumes
+// the spin with `~`, and the scan completes.
+TEST(ScanLoop, ContinuousModeResumesAnUnaskedFeedHold) {
+  fakes::FakeTurntable board;
+  board.pos_every_ms = 2;
+  board.hold_at_command = 2;  // INFO, SESSION, then this SPIN is held
+  fakes::FakeCamera camera(board);
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  capture::ScanFolder folder =
+      capture::ScanFolder::create(fresh_dir("continuous-hold"), manifest(12, "continuous"));
+  capture::ScanOptions options;
+  options.spin_rpm = 30;
+  const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, options);
+  EXPECT_TRUE(summary.complete);
+  EXPECT_EQ(folder.shots().size(), 12u);
+  EXPECT_EQ(board.resumes_seen(), 1);
+}
+
 }  // namespace

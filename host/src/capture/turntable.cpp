@@ -208,6 +208,14 @@ board::BoardLine Turntable::command(const std::string& text) {
   }
 }
 
+bool Turntable::resume_unasked_hold(const board::BoardLine& status) {
+  if (!status.has("state") || status.get("state") != "hold") return false;
+  spdlog::warn("the board paused the motion in a feed hold nobody asked for (a damaged byte?): "
+               "resuming it");
+  client_->realtime(proto::kRealtimeResume);
+  return true;
+}
+
 // A `@done` can be lost on a noisy line: after status_poll_ms of silence STATUS is asked, and an
 // idle board at the end of the move counts as done.
 board::BoardLine Turntable::wait_done(uint16_t seq, std::optional<double> target) {
@@ -239,13 +247,7 @@ board::BoardLine Turntable::wait_done(uint16_t seq, std::optional<double> target
     if (Clock::now() < next_poll) continue;
     next_poll = Clock::now() + poll_every;
     board::BoardLine status = send("STATUS");
-    if (status.has("state") && status.get("state") == "hold") {
-      // The host never sends `!`: a damaged byte became one (' ' with a bit flipped) on the way.
-      spdlog::warn("the board paused the move in a feed hold nobody asked for (a damaged byte?): "
-                   "resuming it");
-      client_->realtime(proto::kRealtimeResume);
-      continue;
-    }
+    if (resume_unasked_hold(status)) continue;
     const bool at_rest = status.has("state") && status.get("state") == "idle";
     if (at_rest && session_lost()) throw FirmwareReset{};  // a reset cancels the move: idle
     if (at_rest && status.has("deg") &&
@@ -322,10 +324,18 @@ void Turntable::spin(double rpm) { command("SPIN rpm=" + milli(rpm)); }
 
 std::optional<double> Turntable::next_position(int timeout_ms) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  const auto quiet_limit = std::chrono::milliseconds(options_.status_poll_ms);
+  auto last_heard = Clock::now();
   while (Clock::now() < deadline) {
     if (options_.stop_requested()) throw Interrupted();
     std::optional<board::BoardLine> event = client_->next_event(20);
-    if (!event) continue;
+    if (!event) {
+      if (Clock::now() - last_heard < quiet_limit) continue;
+      last_heard = Clock::now();  // a held board sends no `@pos`: ask what it is doing
+      resume_unasked_hold(send("STATUS"));
+      continue;
+    }
+    last_heard = Clock::now();
     if (event->word == "@pos" && event->has("deg")) return event->get_milli("deg");
     if (event->word == "@boot") {
       throw board::ProtocolError("the board restarted during a continuous scan: --resume it");

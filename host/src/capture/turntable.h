@@ -57,7 +57,8 @@ class Turntable {
   void home();
   // Spins at `rpm` (negative: clockwise); angles then arrive as `@pos` events.
   void spin(double rpm);
-  // The angle of the next `@pos` event within timeout_ms, or nullopt.
+  // The angle of the next `@pos` event within timeout_ms, or nullopt. After status_poll_ms
+  // without one it asks STATUS, and resumes a feed hold nobody asked for.
   std::optional<double> next_position(int timeout_ms);
   // The next event of any kind within timeout_ms (e.g. GET's `@cfg` lines), or nullopt.
   std::optional<board::BoardLine> next_event(int timeout_ms) { return client_->next_event(timeout_ms); }
@@ -88,6 +89,9 @@ class Turntable {
   void wait_idle();
   // One command, a malformed-line refusal retried; no reconnect.
   board::BoardLine send(const std::string& text);
+  // True (and `~` sent) when `status` shows a feed hold: the host never sends `!`, so a damaged
+  // byte became one on the way.
+  bool resume_unasked_hold(const board::BoardLine& status);
   // Waits for `@done` with `seq` (or, when it was lost, an idle STATUS at `target`); throws
   // FirmwareReset when `@boot` arrives first.
   board::BoardLine wait_done(uint16_t seq, std::optional<double> target);
