@@ -151,18 +151,23 @@ TEST(ScanLoop, CameraThatNeverAnswersFailsTheShotAndStopsTheMotor) {
   EXPECT_EQ(capture::ScanFolder::open_for_resume(folder.dir()).next_index(), 0);
 }
 
-TEST(ScanLoop, ContinuousModeShootsAtEvenlySpacedPositionEvents) {
-  fakes::FakeTurntable board;
+// A 12-shot continuous scan into fresh_dir(name) at 30 rpm (180°/s: one turn in 2 s).
+capture::ScanFolder continuous_scan(fakes::FakeTurntable& board, const std::string& name) {
   board.pos_every_ms = 2;
   fakes::FakeCamera camera(board);
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
   capture::ScanFolder folder =
-      capture::ScanFolder::create(fresh_dir("continuous"), manifest(12, "continuous"));
+      capture::ScanFolder::create(fresh_dir(name), manifest(12, "continuous"));
   capture::ScanOptions options;
-  options.spin_rpm = 30;  // 180°/s: one turn in 2 s
-  const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, options);
-  EXPECT_TRUE(summary.complete);
+  options.spin_rpm = 30;
+  EXPECT_TRUE(capture::run_capture(folder, turntable, camera, options).complete);
+  return folder;
+}
+
+TEST(ScanLoop, ContinuousModeShootsAtEvenlySpacedPositionEvents) {
+  fakes::FakeTurntable board;
+  const capture::ScanFolder folder = continuous_scan(board, "continuous");
   ASSERT_EQ(folder.shots().size(), 12u);
   for (const capture::ShotRecord& shot : folder.shots()) {
     ASSERT_TRUE(shot.reported_deg);
@@ -176,18 +181,8 @@ TEST(ScanLoop, ContinuousModeShootsAtEvenlySpacedPositionEvents) {
 // the spin with `~`, and the scan completes.
 TEST(ScanLoop, ContinuousModeResumesAnUnaskedFeedHold) {
   fakes::FakeTurntable board;
-  board.pos_every_ms = 2;
   board.hold_at_command = 2;  // INFO, SESSION, then this SPIN is held
-  fakes::FakeCamera camera(board);
-  capture::Turntable turntable(fakes::fake_link(board), fast());
-  turntable.connect();
-  capture::ScanFolder folder =
-      capture::ScanFolder::create(fresh_dir("continuous-hold"), manifest(12, "continuous"));
-  capture::ScanOptions options;
-  options.spin_rpm = 30;
-  const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, options);
-  EXPECT_TRUE(summary.complete);
-  EXPECT_EQ(folder.shots().size(), 12u);
+  EXPECT_EQ(continuous_scan(board, "continuous-hold").shots().size(), 12u);
   EXPECT_EQ(board.resumes_seen(), 1);
 }
 
