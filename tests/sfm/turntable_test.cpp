@@ -54,6 +54,13 @@ TEST(TurntablePairs, InitialPairIsWellApartAndNotDegenerate) {
   EXPECT_FALSE(sfm::choose_initial_pair(angles, verified, 100, 120).has_value());
 }
 
+TEST(TurntablePairs, WidestGapRoundTheTurn) {
+  EXPECT_DOUBLE_EQ(sfm::widest_gap_deg({0, 90, 180, 270}), 90);
+  EXPECT_DOUBLE_EQ(sfm::widest_gap_deg({350, 10, 30}), 320);
+  EXPECT_DOUBLE_EQ(sfm::widest_gap_deg({-170, 170, 0}), 170);
+  EXPECT_DOUBLE_EQ(sfm::widest_gap_deg({42}), 360);
+}
+
 TEST(AngleList, ReadsBothFormsAndRejectsBadLines) {
   const auto entries = scan::parse_angle_list(
       "# name angle\na.jpg 12.5\nb.jpg,30\n-14.5 22.5 c.png\n10 90 d.png\n", "list");
@@ -277,6 +284,24 @@ TEST(RingPoses, AMappedRingIsUsedAndASlippedShotKeepsTheMappersPoses) {
   options.ring_poses = true;
   scan.input.shots[3].commanded_deg.reset();  // a plain folder without angles
   EXPECT_FALSE(sfm::ring_for_poses(scan.input, scan.model, options).has_value());
+}
+
+TEST(RingPoses, ShotsWithinLessThanHalfATurnPoseNoOthers) {
+  std::string said;
+  sfm::ReconstructOptions options;
+  options.progress = [&said](const std::string& line) { said += line + '\n'; };
+  const std::vector<double> angles = {0, 40, 80, 120, 160, 200, 240, 280, 320};
+  MappedScan scan = mapped_scan(angles);
+  for (uint32_t id = 6; id <= 9; ++id) scan.model.images.erase(id);  // 0-160° registered
+  EXPECT_FALSE(sfm::ring_for_poses(scan.input, scan.model, options).has_value());
+  EXPECT_NE(said.find("ring: the registered shots leave 200° of the turn without one"),
+            std::string::npos)
+      << said;
+
+  MappedScan wider = mapped_scan(angles);
+  for (uint32_t id = 7; id <= 9; ++id) wider.model.images.erase(id);  // 0-200°: a 160° gap
+  said.clear();
+  EXPECT_TRUE(sfm::ring_for_poses(wider.input, wider.model, options).has_value()) << said;
 }
 
 TEST(RingPoses, TooFewRegisteredShotsMakeNoRing) {

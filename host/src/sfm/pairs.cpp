@@ -18,6 +18,16 @@ double angle_between_deg(double a_deg, double b_deg) {
   return std::min(d, 180.0);
 }
 
+double widest_gap_deg(const std::vector<double>& angles_deg) {
+  std::vector<double> around;
+  for (double a : angles_deg) around.push_back(a - 360.0 * std::floor(a / 360.0));
+  std::sort(around.begin(), around.end());
+  if (around.empty()) return 360;
+  double widest = around.front() + 360 - around.back();  // across 0°
+  for (size_t i = 1; i < around.size(); ++i) widest = std::max(widest, around[i] - around[i - 1]);
+  return widest;
+}
+
 std::vector<IndexPair> turntable_pairs(const std::vector<double>& angles_deg, size_t neighbours) {
   const size_t n = angles_deg.size();
   std::vector<size_t> ring(n);

@@ -20,6 +20,10 @@ std::vector<double> evenly_spaced_angles(size_t count);
 // Smallest angle between two turntable angles, in [0, 180].
 double angle_between_deg(double a_deg, double b_deg);
 
+// Widest gap between angles next to each other round the turn, in (0, 360]; 360 for fewer than
+// two angles (or all the same).
+double widest_gap_deg(const std::vector<double>& angles_deg);
+
 // Each shot with its `neighbours` nearest shots on each side in ring order (sorted by angle and
 // wrapping round, so the last shots pair with the first and the loop closes). Sorted, no repeats.
 std::vector<IndexPair> turntable_pairs(const std::vector<double>& angles_deg, size_t neighbours);

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "sfm/colmap_database.h"
@@ -170,6 +171,20 @@ std::optional<TurntableCalibration> ring_for_poses(const scan::ScanInput& input,
                                                    const Model& mapped,
                                                    const ReconstructOptions& options) {
   if (!options.ring_poses || !input.has_angles()) return std::nullopt;
+  std::set<std::string> registered;
+  for (const auto& [id, image] : mapped.images) registered.insert(image.name);
+  std::vector<double> registered_deg;
+  for (const scan::Shot& shot : input.shots) {
+    if (registered.count(shot.name)) registered_deg.push_back(*shot.commanded_deg);
+  }
+  const double gap = widest_gap_deg(registered_deg);
+  if (registered_deg.size() >= 3 && gap > kMaxRingGapDeg) {
+    say(options,
+        fmt::format("ring: the registered shots leave {:.0f}° of the turn without one: the "
+                    "mapper's poses are kept",
+                    gap));
+    return std::nullopt;
+  }
   try {
     const TurntableCalibration ring = calibrate_from_model(input, mapped, "the mapper's model");
     const std::string figures = fmt::format(

@@ -61,9 +61,14 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
 // ring: more is a turntable that slipped (or not a turntable). Middlebury's temple: up to 0.65°.
 constexpr double kMaxRingAngleErrorDeg = 1.5;
 
+// Widest gap the registered shots may leave round the turn for a ring fitted to them to pose the
+// others: a ring from shots within less than half a turn is extrapolated too far.
+constexpr double kMaxRingGapDeg = 180;
+
 // The ring fitted to the mapper's model when every shot can be posed on it (options.ring_poses,
-// commanded angles, the centres on a ring within kMaxRingResidualRatio, each angle within
-// kMaxRingAngleErrorDeg); the reason either way goes to options.progress.
+// commanded angles, registered shots round at least half the turn (kMaxRingGapDeg), the centres
+// on a ring within kMaxRingResidualRatio, each angle within kMaxRingAngleErrorDeg); the reason
+// either way goes to options.progress.
 std::optional<TurntableCalibration> ring_for_poses(const scan::ScanInput& input,
                                                    const Model& mapped,
                                                    const ReconstructOptions& options);
