@@ -123,10 +123,10 @@ void copy_model(const fs::path& from, const fs::path& to) {
 }
 
 // Poses every shot at its commanded angle on the ring of `cal`, triangulates the matches at those
-// poses and adjusts the points: <ws>/posed, <ws>/triangulated, then <ws>/sparse.
-void triangulate_on_ring(const TurntableCalibration& cal, const scan::ScanInput& input,
-                         const std::vector<std::string>& names, const DatabaseIds& ids,
-                         ColmapRunner& colmap, const ReconstructOptions& options) {
+// poses and adjusts the points: <ws>/posed, <ws>/triangulated, then <ws>/sparse, returned.
+Model triangulate_on_ring(const TurntableCalibration& cal, const scan::ScanInput& input,
+                          const std::vector<std::string>& names, const DatabaseIds& ids,
+                          ColmapRunner& colmap, const ReconstructOptions& options) {
   const fs::path& ws = options.workspace;
   Model posed;
   Camera camera;
@@ -163,6 +163,7 @@ void triangulate_on_ring(const TurntableCalibration& cal, const scan::ScanInput&
              concat({"--input_path", (ws / "triangulated").string(), "--output_path",
                      (ws / "sparse").string(), "--BundleAdjustment.refine_extrinsics", "0"},
                     fixed_intrinsics_flags("BundleAdjustment.")));
+  return read_binary_model(ws / "sparse");
 }
 
 }  // namespace
@@ -280,8 +281,7 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
   result.model_dir = ws / "sparse";
   if (options.calibration) {
     result.mode = "calibrated";
-    triangulate_on_ring(*options.calibration, input, names, ids, colmap, options);
-    result.model = read_binary_model(result.model_dir);
+    result.model = triangulate_on_ring(*options.calibration, input, names, ids, colmap, options);
   } else {
     result.mode = "incremental";
     std::map<IndexPair, VerifiedPair> verified;
@@ -343,12 +343,10 @@ ReconstructResult reconstruct(const scan::ScanInput& input, const ReconstructOpt
                   "--BundleAdjustment.refine_principal_point", "1"});
     }
     Model mapper_model = read_binary_model(mapped);
-    result.ring = ring_for_poses(input, mapper_model, options);
-    if (result.ring) {
+    if (const auto ring = ring_for_poses(input, mapper_model, options)) {
       result.mode = "incremental+ring";
-      triangulate_on_ring(*result.ring, input, names, ids, colmap, options);
+      result.model = triangulate_on_ring(*ring, input, names, ids, colmap, options);
       result.mapper_model = std::move(mapper_model);
-      result.model = read_binary_model(result.model_dir);
     } else {
       copy_model(mapped, result.model_dir);
       result.model = std::move(mapper_model);

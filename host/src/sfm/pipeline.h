@@ -48,9 +48,8 @@ struct ReconstructResult {
   std::optional<std::pair<std::string, std::string>> initial_pair;  // incremental only
   std::filesystem::path model_dir;                                  // <workspace>/sparse
   // "incremental+ring": the mapper's model, with the poses the images alone gave (the ring and
-  // each shot's angle error are measured on it), and the ring fitted to it.
+  // each shot's angle error are measured on it).
   std::optional<Model> mapper_model;
-  std::optional<TurntableCalibration> ring;
 };
 
 // Runs the whole sparse reconstruction. Throws ColmapError (stage failed, colmap missing) or
