@@ -17,6 +17,8 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests, fuzzing and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  # the format check (scripts/check-format.sh, CTest format.clang_format)
+  clang-format
   # mechanics: render the printable parts (MCAD gears) to STL, check they are closed manifolds,
   # read the wiring and BOM tables (~23 MB)
   openscad openscad-mcad admesh libcsv-dev

@@ -2,23 +2,31 @@
 # stereo_fusion, the templeSparseRing and simulator scans; and bench-dense.
 add_executable(dense_cloud_tests cloud_test.cpp ply_test.cpp platter_test.cpp)
 target_link_libraries(dense_cloud_tests PRIVATE scanhost_cloud GTest::gtest_main)
-gtest_discover_tests(dense_cloud_tests)
+scanner_gtest(dense_cloud_tests unit)
 
 # The cloud against a ground-truth mesh (report/cloud_accuracy.h, ground_truth_cloud.h).
 add_executable(dense_accuracy_tests cloud_accuracy_test.cpp)
 target_link_libraries(dense_accuracy_tests PRIVATE scanhost_report GTest::gtest_main)
-gtest_discover_tests(dense_accuracy_tests)
+scanner_gtest(dense_accuracy_tests unit)
 
 add_library(dense_synthetic STATIC synthetic_scene.cpp)
 target_link_libraries(dense_synthetic PUBLIC scanhost_mvs)
 add_executable(dense_mvs_tests patch_match_test.cpp)
 target_link_libraries(dense_mvs_tests PRIVATE dense_synthetic GTest::gtest_main)
-gtest_discover_tests(dense_mvs_tests)
+# Two of them fuse with COLMAP's stereo_fusion.
+scanner_gtest(dense_mvs_tests unit
+  INTEGRATION StereoFusion.FusesTrueDepthMapsToPointsOnTheSurface
+              RunMvs.WritesMapsThatFuseOntoTheSphere)
 
 add_executable(dense_pipeline_tests dense_pipeline_test.cpp)
 target_link_libraries(dense_pipeline_tests PRIVATE scanhost_mvs GTest::gtest_main)
 target_compile_definitions(dense_pipeline_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
-gtest_discover_tests(dense_pipeline_tests PROPERTIES LABELS slow TIMEOUT 600)
+# The whole dense stage on templeSparseRing; the CUDA wrapper stops at patch_match_stereo, and
+# the bad inputs run `false` as their colmap.
+scanner_gtest(dense_pipeline_tests e2e
+  INTEGRATION DenseStage.ColmapWithCudaRunsItsOwnPatchMatchStereo
+              DenseStage.BadInputsGiveClearErrors
+  PROPERTIES TIMEOUT 600)
 
 # The issue's F-score test on the simulator's bunny; needs the simulator's renderer.
 if(TARGET scanhost_sim_camera)
@@ -27,11 +35,11 @@ if(TARGET scanhost_sim_camera)
   target_link_libraries(dense_bunny_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
     GTest::gtest_main)
   target_compile_definitions(dense_bunny_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
-  gtest_discover_tests(dense_bunny_tests PROPERTIES LABELS slow TIMEOUT 600)
+  scanner_gtest(dense_bunny_tests e2e PROPERTIES TIMEOUT 600)
 else()
   add_test(NAME dense_bunny_skipped COMMAND ${CMAKE_COMMAND} -E echo
     "SKIP: the simulator's renderer (library scanhost_sim_camera) is not in this build")
-  set_tests_properties(dense_bunny_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+  set_tests_properties(dense_bunny_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:" LABELS e2e)
 endif()
 
 # bench-dense: build it in a Release tree (cmake -DCMAKE_BUILD_TYPE=Release) for figures that

@@ -22,4 +22,4 @@ add_test(NAME protocol_fuzz_smoke
   COMMAND sh -c "rm -rf corpus && mkdir corpus && exec \"$0\" -runs=2000000 -max_total_time=30 -max_len=300 -timeout=5 corpus \"$1\""
           ${fuzz_binary} ${CMAKE_CURRENT_SOURCE_DIR}/seeds
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(protocol_fuzz_smoke PROPERTIES TIMEOUT 300 LABELS "fuzz")
+set_tests_properties(protocol_fuzz_smoke PROPERTIES TIMEOUT 300 LABELS integration)

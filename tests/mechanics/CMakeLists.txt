@@ -21,17 +21,17 @@ target_compile_definitions(mechanics_tests PRIVATE
   BOM_CSV="${mechanics_dir}/bom/bom.csv"
   SCAD_PARTS_DIR="${mechanics_dir}/scad/parts"
   PARAMS_SCAD="${mechanics_dir}/scad/params.scad")
-gtest_discover_tests(mechanics_tests TEST_PREFIX "mechanics." PROPERTIES LABELS mechanics)
+scanner_gtest(mechanics_tests unit TEST_PREFIX "mechanics.")
 
 # make-machine-scad refuses a bad profile with a message naming the key, and writes nothing.
 add_test(NAME mechanics_machine_scad_rejects_bad_profile
   COMMAND make-machine-scad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_teeth.toml
           ${CMAKE_CURRENT_BINARY_DIR}/bad/machine.scad)
-set_tests_properties(mechanics_machine_scad_rejects_bad_profile PROPERTIES WILL_FAIL ON LABELS mechanics)
+set_tests_properties(mechanics_machine_scad_rejects_bad_profile PROPERTIES WILL_FAIL ON LABELS integration)
 add_test(NAME mechanics_machine_scad_bad_profile_message
   COMMAND make-machine-scad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_teeth.toml
           ${CMAKE_CURRENT_BINARY_DIR}/bad/machine.scad)
-set_tests_properties(mechanics_machine_scad_bad_profile_message PROPERTIES LABELS mechanics
+set_tests_properties(mechanics_machine_scad_bad_profile_message PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "bad_teeth.toml: \\[gear\\] motor_teeth must divide")
 
 # The build volume every part must fit, from params.scad (the one place it is named).
@@ -65,9 +65,9 @@ foreach(scad ${MECHANICS_PARTS})
             -P ${CMAKE_CURRENT_SOURCE_DIR}/render_check.cmake)
   # The 96-tooth gear takes about half a minute to render on one core.
   if(part STREQUAL "platter_gear")
-    set_tests_properties(mechanics_part_${part} PROPERTIES LABELS "mechanics;slow" TIMEOUT 300)
+    set_tests_properties(mechanics_part_${part} PROPERTIES LABELS integration TIMEOUT 300)
   else()
-    set_tests_properties(mechanics_part_${part} PROPERTIES LABELS mechanics TIMEOUT 120)
+    set_tests_properties(mechanics_part_${part} PROPERTIES LABELS integration TIMEOUT 120)
   endif()
 endforeach()
 
@@ -83,7 +83,7 @@ foreach(check stepper:120 dc:315)
             ${OPENSCAD} -D "motor=\"${motor}\"" -D turn=${turn}
             -o ${CMAKE_CURRENT_BINARY_DIR}/interference_${motor}_${turn}.stl
             ${mechanics_dir}/scad/checks/interference.scad)
-  set_tests_properties(mechanics_interference_${motor}_${turn} PROPERTIES LABELS "mechanics;slow"
+  set_tests_properties(mechanics_interference_${motor}_${turn} PROPERTIES LABELS integration
     TIMEOUT 600 PASS_REGULAR_EXPRESSION "Current top level object is empty"
     FAIL_REGULAR_EXPRESSION "WARNING:|ERROR:")
 endforeach()
@@ -93,5 +93,5 @@ add_test(NAME mechanics_interference_shows_a_tooth_collision
           ${OPENSCAD} -D gears_only=true -D turn=0 -D "phase_error=180/gear_motor_teeth"
           -o ${CMAKE_CURRENT_BINARY_DIR}/interference_collision.stl
           ${mechanics_dir}/scad/checks/interference.scad)
-set_tests_properties(mechanics_interference_shows_a_tooth_collision PROPERTIES LABELS mechanics
+set_tests_properties(mechanics_interference_shows_a_tooth_collision PROPERTIES LABELS integration
   TIMEOUT 300 PASS_REGULAR_EXPRESSION "Volumes: +[2-9]" FAIL_REGULAR_EXPRESSION "top level object is empty|ERROR:")

@@ -10,7 +10,8 @@ add_executable(scan_tests
   scan_command_test.cpp)
 target_link_libraries(scan_tests PRIVATE scan_fakes scanhost_scan_commands scanhost_scan
   opencv_core opencv_imgcodecs GTest::gtest_main)
-gtest_discover_tests(scan_tests PROPERTIES TIMEOUT 120)
+# The continuous-mode scans spin the fake platter in real time, a 2 s turn each.
+scanner_gtest(scan_tests unit INTEGRATION ScanLoop.ContinuousMode* PROPERTIES TIMEOUT 120)
 
 # scan --sim: the built-in simulator through the real pty and network camera code, in process
 # (with its faults) and as the real binary (Ctrl-C, then --resume).
@@ -22,12 +23,13 @@ if(SCANNER_HAVE_SIMAVR AND SCANNER_HAVE_FIRMWARE)
   target_compile_definitions(scan_sim_tests PRIVATE SCANNER_FIRMWARE_ELF="${FIRMWARE_ELF}")
   add_dependencies(scan_sim_tests firmware-avr)
 endif()
-gtest_discover_tests(scan_sim_tests PROPERTIES TIMEOUT 300 LABELS slow)
+# The 80-image scans (about 40 s each) are e2e; the 6-image one is not.
+scanner_gtest(scan_sim_tests integration E2E SimScan.EightyShots* PROPERTIES TIMEOUT 300)
 add_executable(scan_sim_resume_tests sim_resume_test.cpp)
 target_link_libraries(scan_sim_resume_tests PRIVATE scan_sim_checks GTest::gtest_main)
 target_compile_definitions(scan_sim_resume_tests PRIVATE SCANHOST_BINARY="$<TARGET_FILE:scanhost>")
 add_dependencies(scan_sim_resume_tests scanhost)
-gtest_discover_tests(scan_sim_resume_tests PROPERTIES TIMEOUT 300 LABELS slow)
+scanner_gtest(scan_sim_resume_tests integration PROPERTIES TIMEOUT 300)
 
 # The binary: bad flags, a bad config, an absent port, a camera that cannot open. Each must exit
 # non-zero with a message naming what is wrong.
@@ -39,6 +41,7 @@ function(scan_cli_test name expect)
   string(JOIN " " arguments ${ARGN})
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:scanhost> ${arguments}"
     "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS integration)
 endfunction()
 scan_cli_test(scan_cli_bad_flag "Could not convert: --images = many" scan --images many)
 scan_cli_test(scan_cli_bad_config "shots.reshoot is not a known key" scan --config ${scan_tmp}/bad.toml)
@@ -66,9 +69,9 @@ if(SCANNER_HAVE_SIMAVR AND SCANNER_HAVE_FIRMWARE)
   target_link_libraries(scan_simavr_tests PRIVATE scan_fakes turntable_simavr GTest::gtest_main)
   target_compile_definitions(scan_simavr_tests PRIVATE SCANNER_FIRMWARE_ELF="${FIRMWARE_ELF}")
   add_dependencies(scan_simavr_tests firmware-avr)
-  gtest_discover_tests(scan_simavr_tests PROPERTIES TIMEOUT 180 LABELS slow)
+  scanner_gtest(scan_simavr_tests e2e PROPERTIES TIMEOUT 180)
 else()
   add_test(NAME scan_simavr_skipped COMMAND ${CMAKE_COMMAND} -E echo
     "SKIP: the simavr scan needs libsimavr and the AVR cross build (turntable.elf)")
-  set_tests_properties(scan_simavr_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+  set_tests_properties(scan_simavr_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:" LABELS e2e)
 endif()

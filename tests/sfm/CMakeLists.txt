@@ -1,14 +1,19 @@
-# Structure from motion: unit tests (fast) and COLMAP runs on the Middlebury rings (label slow).
+# Structure from motion: unit tests (fast) and COLMAP runs on the Middlebury rings (label e2e).
 add_executable(sfm_tests
   turntable_test.cpp masks_test.cpp colmap_test.cpp metrics_test.cpp)
 target_link_libraries(sfm_tests PRIVATE scanhost_sfm_commands GTest::gtest_main)
 target_compile_definitions(sfm_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
-gtest_discover_tests(sfm_tests PROPERTIES TIMEOUT 120)
+# Three of them run COLMAP's model_converter or feature_extractor.
+scanner_gtest(sfm_tests unit
+  INTEGRATION ColmapModel.BinaryReaderReadsWhatColmapWrites ColmapModel.TruncatedFileIsNamed
+              ColmapRunner.FailedStageNamesItselfAndQuotesTheLog
+  PROPERTIES TIMEOUT 120)
 
 add_executable(sfm_middlebury_tests middlebury_test.cpp)
 target_link_libraries(sfm_middlebury_tests PRIVATE scanhost_sfm_commands GTest::gtest_main)
 target_compile_definitions(sfm_middlebury_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
-gtest_discover_tests(sfm_middlebury_tests PROPERTIES LABELS slow TIMEOUT 300)
+scanner_gtest(sfm_middlebury_tests e2e UNIT Middlebury.PlainFolderWithoutOutIsRefused
+  PROPERTIES TIMEOUT 300)
 
 # bench-sfm: the sparse stage against plain COLMAP on an 80-image scan rendered by the simulator
 # (the issue's target) and on the Middlebury rings (16 images each). Not part of `all`.
@@ -32,11 +37,11 @@ if(TARGET scanhost_sim_camera)
   target_link_libraries(sfm_sim_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
     GTest::gtest_main)
   target_compile_definitions(sfm_sim_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
-  gtest_discover_tests(sfm_sim_tests PROPERTIES LABELS slow TIMEOUT 600)
+  scanner_gtest(sfm_sim_tests e2e PROPERTIES TIMEOUT 600)
 else()
   add_test(NAME sfm_sim_scan_skipped COMMAND ${CMAKE_COMMAND} -E echo
     "SKIP: the simulator's renderer (library scanhost_sim_camera) is not in this build")
-  set_tests_properties(sfm_sim_scan_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+  set_tests_properties(sfm_sim_scan_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:" LABELS e2e)
 endif()
 
 # scanhost as the user meets it: a missing colmap names the package; bad input fails clearly.
@@ -44,13 +49,13 @@ if(EXISTS ${middlebury}/templeSparseRing)
   add_test(NAME sfm_cli_colmap_missing
     COMMAND scanhost reconstruct ${middlebury}/templeSparseRing --out
             ${CMAKE_CURRENT_BINARY_DIR}/cli-colmap-missing --colmap colmap-not-installed)
-  set_tests_properties(sfm_cli_colmap_missing PROPERTIES
+  set_tests_properties(sfm_cli_colmap_missing PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "not found in PATH: install COLMAP 3.8, Debian package colmap")
 endif()
 add_test(NAME sfm_cli_plain_folder_needs_out
   COMMAND scanhost reconstruct ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(sfm_cli_plain_folder_needs_out PROPERTIES
+set_tests_properties(sfm_cli_plain_folder_needs_out PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "no images|give --out")
 add_test(NAME sfm_cli_calibrate_without_model COMMAND scanhost calibrate ${CMAKE_CURRENT_SOURCE_DIR}
   --out ${CMAKE_CURRENT_BINARY_DIR}/no-model)
-set_tests_properties(sfm_cli_calibrate_without_model PROPERTIES WILL_FAIL ON)
+set_tests_properties(sfm_cli_calibrate_without_model PROPERTIES LABELS integration WILL_FAIL ON)

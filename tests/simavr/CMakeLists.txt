@@ -4,7 +4,7 @@ if(NOT SCANNER_HAVE_SIMAVR)
   # Shown as skipped (not passed) in the CTest summary, with the reason in the log.
   add_test(NAME simavr_tests_skipped
     COMMAND ${CMAKE_COMMAND} -E echo "SKIP: libsimavr (simavr, libsimavr-dev, libelf-dev) not found")
-  set_tests_properties(simavr_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+  set_tests_properties(simavr_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:" LABELS integration)
   return()
 endif()
 
@@ -36,18 +36,20 @@ if(AVR_GCC)
   add_dependencies(simavr_tests simavr-probe)
   target_compile_definitions(simavr_tests PRIVATE SCANNER_PROBE_ELF="${PROBE_ELF}")
 endif()
-gtest_discover_tests(simavr_tests TEST_PREFIX "simavr." PROPERTIES TIMEOUT 60)
+# signals_test.cpp decodes synthetic pin patterns without simavr: unit.
+scanner_gtest(simavr_tests integration UNIT StepCounter.* DutyMeter.* IntervalJitter.*
+  TEST_PREFIX "simavr." PROPERTIES TIMEOUT 60)
 
 # turntable-simavr as a user meets it: runs the image on a pty, refuses what is not one.
 if(SCANNER_HAVE_FIRMWARE)
   add_test(NAME simavr.cli_runs_the_firmware_on_a_pty
     COMMAND turntable-simavr --elf ${FIRMWARE_ELF} --fast --seconds 0.2)
-  set_tests_properties(simavr.cli_runs_the_firmware_on_a_pty PROPERTIES
+  set_tests_properties(simavr.cli_runs_the_firmware_on_a_pty PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "pty=/dev/pts/[0-9]+.*cycles=320[0-9][0-9][0-9][0-9] seconds=0.20[0-9]* resets=0")
 endif()
 add_test(NAME simavr.cli_refuses_a_file_that_is_not_an_image
   COMMAND turntable-simavr --elf ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt --fast --seconds 0.1)
-set_tests_properties(simavr.cli_refuses_a_file_that_is_not_an_image PROPERTIES
+set_tests_properties(simavr.cli_refuses_a_file_that_is_not_an_image PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "turntable-simavr: .*is not an AVR ELF image")
 add_test(NAME simavr.cli_refuses_a_missing_image COMMAND turntable-simavr --elf /nonexistent/turntable.elf)
-set_tests_properties(simavr.cli_refuses_a_missing_image PROPERTIES WILL_FAIL ON)
+set_tests_properties(simavr.cli_refuses_a_missing_image PROPERTIES LABELS integration WILL_FAIL ON)

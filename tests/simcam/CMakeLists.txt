@@ -11,7 +11,10 @@ add_executable(simcam_tests
 target_link_libraries(simcam_tests PRIVATE scanhost_sim_camera opencv_features2d GTest::gtest_main)
 target_compile_definitions(simcam_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}"
                            SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}")
-gtest_discover_tests(simcam_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simcam)
+# Servers and clients are threads of the test over loopback TCP. The fault-rate test waits out
+# about 16 reply timeouts of 250 ms: integration.
+scanner_gtest(simcam_tests unit INTEGRATION CameraFaults.EachFaultHappensAtItsRate
+  DISCOVERY_TIMEOUT 60)
 
 # bench-simcam: build it in a Release tree for figures that mean anything. Not part of `all`.
 add_executable(bench_simcam EXCLUDE_FROM_ALL bench_simcam.cpp)
