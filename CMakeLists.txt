@@ -16,7 +16,9 @@ option(SCANNER_SANITIZE "Build host code with AddressSanitizer and UndefinedBeha
 option(SCANNER_BUILD_FIRMWARE "Cross-build the AVR firmware when avr-gcc is installed" ON)
 option(SCANNER_BUILD_TESTS "Build the GoogleTest suites and register them with CTest" ON)
 set(SCANNER_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Reference data (Middlebury rings, bunny mesh) used by tests and the simulator")
+    "Reference data kept outside the repository (the Middlebury rings) used by tests")
+# The project's own data (the bunny mesh), in the repository.
+set(SCANNER_PROJECT_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
 set(FLASH_PORT "/dev/ttyACM0" CACHE STRING "Serial port of the board for the flash target")
 set(MACHINE_PROFILE "${CMAKE_SOURCE_DIR}/mechanics/profile/turntable.toml" CACHE FILEPATH
     "Machine profile from which the firmware defaults are generated")
@@ -34,18 +36,27 @@ if(SCANNER_SANITIZE)
   add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
+# The real firmware: a separate CMake project configured with the avr-gcc toolchain (below).
+find_program(AVR_GXX avr-g++)
+set(FIRMWARE_DIR "${CMAKE_BINARY_DIR}/firmware-avr")
+set(FIRMWARE_ELF "${FIRMWARE_DIR}/turntable.elf")
+set(FIRMWARE_HEX "${FIRMWARE_DIR}/turntable.hex")
+if(SCANNER_BUILD_FIRMWARE AND AVR_GXX)
+  set(SCANNER_HAVE_FIRMWARE ON)
+else()
+  message(WARNING "avr-g++ not found: the firmware cross build is skipped "
+                  "(install gcc-avr avr-libc binutils-avr, or run scripts/install-deps.sh)")
+  set(SCANNER_HAVE_FIRMWARE OFF)
+endif()
+
 add_subdirectory(protocol)
 add_subdirectory(host)       # also generates machine_defaults.h from the machine profile
 add_subdirectory(firmware)   # host build of the board-independent firmware core
 add_subdirectory(mechanics)  # machine.scad from the profile; the mechanics-stl target
 add_dependencies(firmware_core machine-defaults)
 
-# The real firmware: a separate CMake project configured with the avr-gcc toolchain.
-find_program(AVR_GXX avr-g++)
-set(FIRMWARE_DIR "${CMAKE_BINARY_DIR}/firmware-avr")
-set(FIRMWARE_ELF "${FIRMWARE_DIR}/turntable.elf")
-set(FIRMWARE_HEX "${FIRMWARE_DIR}/turntable.hex")
-if(SCANNER_BUILD_FIRMWARE AND AVR_GXX)
+# The real firmware image, built by its own CMake project with the avr-gcc toolchain.
+if(SCANNER_HAVE_FIRMWARE)
   include(ExternalProject)
   ExternalProject_Add(firmware-avr
     SOURCE_DIR "${CMAKE_SOURCE_DIR}/firmware"
@@ -64,16 +75,7 @@ if(SCANNER_BUILD_FIRMWARE AND AVR_GXX)
     DEPENDS firmware-avr
     COMMENT "Flashing ${FIRMWARE_HEX} to ${FLASH_PORT}"
     USES_TERMINAL)
-  set(SCANNER_HAVE_FIRMWARE ON)
-else()
-  message(WARNING "avr-g++ not found: the firmware cross build is skipped "
-                  "(install gcc-avr avr-libc binutils-avr, or run scripts/install-deps.sh)")
-  set(SCANNER_HAVE_FIRMWARE OFF)
 endif()
-
-# The real .elf in simavr: harness library, turntable-simavr and bench-firmware (needs the
-# FIRMWARE_ELF and SCANNER_HAVE_FIRMWARE set above).
-add_subdirectory(firmware/simavr)
 
 if(SCANNER_BUILD_TESTS)
   enable_testing()

@@ -8,8 +8,8 @@
 #include "app/ports_command.h"
 #include "app/scan_command.h"
 #include "app/selfcheck.h"
-#include "sfm/commands.h"
-#include "sim/sim_command.h"
+#include "app/reconstruct_command.h"
+#include "app/sim_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"scanhost: drive a turntable 3D scanner and reconstruct what it captured"};
@@ -21,11 +21,11 @@ int main(int argc, char** argv) {
     exit_code = app::print_selfcheck(app::run_selfcheck(), std::cout);
   });
   app::add_scan_command(app, &exit_code);
-  sim::add_sim_command(app, &exit_code);
+  app::add_sim_command(app, &exit_code);
   app::add_ports_command(app, &exit_code);
   app::add_board_command(app, &exit_code);
-  sfm::add_reconstruct_command(app, &exit_code);
-  sfm::add_calibrate_command(app, &exit_code);
+  app::add_reconstruct_command(app, &exit_code);
+  app::add_calibrate_command(app, &exit_code);
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

@@ -15,9 +15,9 @@
 #include "capture/port_choice.h"
 #include "capture/progress.h"
 #include "capture/scan_loop.h"
-#include "capture/scan_writer.h"
+#include "scanfolder/scan_writer.h"
 #include "profile/machine_profile.h"
-#include "sfm/commands.h"
+#include "pipeline/reconstruction.h"
 
 namespace app {
 namespace {
@@ -97,7 +97,7 @@ struct ConsoleLogAfter {
   ~ConsoleLogAfter() { console_log(); }
 };
 
-void print_summary(const capture::ScanSummary& s, const capture::ScanFolder& folder,
+void print_summary(const capture::ScanSummary& s, const scanfolder::ScanFolder& folder,
                    const capture::Turntable& turntable, std::ostream& out) {
   out << (s.complete ? "scan complete: " : s.interrupted ? "scan interrupted: " : "scan stopped: ")
       << folder.next_index() << "/" << folder.manifest().images << " shots in " << folder.dir().string()
@@ -155,18 +155,16 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
   const ConsoleLogAfter restore_log;
   const std::function<bool()> stop =
       parts.stop_requested ? parts.stop_requested : std::function<bool()>([] { return g_stop.load(); });
-  std::optional<capture::ScanFolder> folder;
+  std::optional<scanfolder::ScanFolder> folder;
   std::unique_ptr<SimulatedScanner> simulator;  // outlives the turntable and camera that use it
   try {
     if (request.sim) {
-      SimScanOptions sim_options = request.sim_options;
-      sim_options.bunny_ply = SCANNER_DATA_DIR "/meshes/bunny.ply";
-      simulator = std::make_unique<SimulatedScanner>(machine, sim_options);
+      simulator = std::make_unique<SimulatedScanner>(machine, request.sim_flags);
       if (!parts.link) parts.link = capture::make_serial_link(simulator->port(), c.baud);
       if (!parts.camera) parts.camera = simulator->camera(c.camera.timeout_ms);
     }
     if (!request.resume.empty()) {
-      folder = capture::ScanFolder::open_for_resume(request.resume);
+      folder = scanfolder::ScanFolder::open_for_resume(request.resume);
       if (request.images && *request.images != folder->manifest().images) {
         err << "scanhost scan: --images " << *request.images << " differs from the "
             << folder->manifest().images << " of the scan being resumed\n";
@@ -189,7 +187,7 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     capture::Turntable turntable(std::move(parts.link), table_options);
     const std::string identity = turntable.connect();
     if (!folder) {
-      capture::ScanManifest manifest;
+      scanfolder::ScanManifest manifest;
       manifest.images = c.images;
       manifest.start_deg = c.start_deg;
       manifest.direction = c.direction;
@@ -197,8 +195,8 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
       manifest.camera = parts.camera->describe();
       manifest.board = identity;
       manifest.profile = profile_json(machine, c.profile);
-      manifest.created = capture::utc_timestamp(std::chrono::system_clock::now());
-      folder = capture::ScanFolder::create(request.out.empty() ? dated_folder() : fs::path(request.out),
+      manifest.created = scanfolder::utc_timestamp(std::chrono::system_clock::now());
+      folder = scanfolder::ScanFolder::create(request.out.empty() ? dated_folder() : fs::path(request.out),
                                            manifest);
     }
     start_log(folder->dir());
@@ -215,7 +213,7 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     options.home = c.motion.home;
     options.stop_requested = stop;
     int taken = 0;
-    options.on_shot = [&](const capture::ScanFolder& f, double seconds) {
+    options.on_shot = [&](const scanfolder::ScanFolder& f, double seconds) {
       if (simulator) {
         simulator->store_last_capture(f.dir() / "groundtruth",
                                       fs::path(f.shots().back().file).stem().string());
@@ -244,9 +242,9 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     return 1;
   }
   if (!c.reconstruct) return 0;
-  sfm::ReconstructCommand reconstruct;
+  pipeline::ReconstructCommand reconstruct;
   reconstruct.input = folder->dir();
-  return sfm::run_reconstruct(reconstruct, out, err);
+  return pipeline::run_reconstruct(reconstruct, out, err);
 }
 
 }  // namespace app
@@ -264,7 +262,7 @@ void add_scan_command(CLI::App& app, int* exit_code) {
       ->check(CLI::ExistingDirectory)
       ->excludes("--out");
   sub->add_flag("--sim", r->sim, "Scan the built-in simulator instead of a board");
-  add_sim_flags(*sub, r->sim_options);
+  add_simulator_flags(*sub, r->sim_flags, "sim-", "Simulator (with --sim)");
   sub->add_option("--port", r->port, "Board's serial port, or auto (default): the one board found");
   sub->add_option("--baud", r->baud, "Serial speed (default 115200)");
   sub->add_option("--profile", r->profile, "Machine profile (TOML)");

@@ -22,7 +22,7 @@ struct ScanRequest {
   std::string out;          // --out; empty: a new dated folder
   std::string resume;       // --resume DIR
   bool sim = false;         // --sim
-  SimScanOptions sim_options;  // --sim-*; bunny_ply is filled in by run_scan
+  SimulatorFlags sim_flags;  // --sim-*
   // Overrides of config keys, set only when their flag was given.
   std::optional<std::string> profile, port, direction, mode, camera, camera_address,
       camera_source, camera_folder, gpio_chip;

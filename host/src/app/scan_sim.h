@@ -3,8 +3,6 @@
 // the same serial and network camera code as real hardware, and the ground truth it knows.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -12,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/sim_flags.h"
 #include "camera/camera.h"
 #include "profile/machine_profile.h"
 
@@ -21,29 +20,10 @@ class Simulator;
 
 namespace app {
 
-// What `scan --sim` simulates, faults included (the flags of `scanhost sim`, prefixed `--sim-`).
-struct SimScanOptions {
-  double speedup = 1;       // simulated seconds per wall-clock second
-  std::string object;       // bunny (default when the mesh is there), vase, box or plain
-  std::filesystem::path bunny_ply;
-  int width = 0, height = 0;  // the virtual camera's resolution; 0: the profile's
-  std::string firmware_elf;   // the real .elf in simavr; "" runs the host-built core
-  uint64_t seed = 1;          // of every random fault
-  double drop = 0, corrupt = 0, duplicate = 0;  // serial faults, per byte, both directions
-  std::vector<double> unplug_at_s;              // simulated seconds of USB unplugs...
-  double unplug_for_s = 2;                      // ...each this long
-  std::vector<double> reset_at_s;               // simulated seconds of chip resets
-  int64_t reset_after_steps = -1;               // one reset once the motor made this many steps
-  double camera_timeout_rate = 0, camera_refuse_rate = 0, camera_corrupt_rate = 0;  // per capture
-};
-
-// Registers the `--sim-*` options of `scanhost scan` on `command`, filling `options`.
-void add_sim_flags(CLI::App& command, SimScanOptions& options);
-
 class SimulatedScanner {
  public:
   // Starts the simulator; throws std::runtime_error saying why it cannot.
-  SimulatedScanner(const profile::MachineProfile& profile, const SimScanOptions& options);
+  SimulatedScanner(const profile::MachineProfile& profile, const SimulatorFlags& flags);
   ~SimulatedScanner();
 
   // The pty to open as the board's serial port.

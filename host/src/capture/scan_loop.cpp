@@ -27,10 +27,10 @@ void settle(int ms, const ScanOptions& options) {
 }
 
 // Triggers up to 1 + reshoots times until a shot passes the checks, then commits it.
-void shoot(ScanFolder& folder, camera::Camera& camera, ShotChecker& checker,
+void shoot(scanfolder::ScanFolder& folder, camera::Camera& camera, ShotChecker& checker,
            const ScanOptions& options, double commanded, std::optional<double> reported,
            ScanSummary& summary) {
-  ShotRecord record;
+  scanfolder::ShotRecord record;
   record.index = folder.next_index();
   record.commanded_deg = commanded;
   record.reported_deg = reported;
@@ -50,15 +50,15 @@ void shoot(ScanFolder& folder, camera::Camera& camera, ShotChecker& checker,
       continue;
     }
     summary.phases.capture += since(start);
-    StagedImage staged = folder.stage(frame.encoded, frame.extension);  // fsyncs during the check
+    scanfolder::StagedImage staged = folder.stage(frame.encoded, frame.extension);  // fsyncs during the check
     const ShotQuality quality = measure_shot(frame.encoded);
     if (const std::optional<std::string> problem = checker.problem(quality)) {
       record.rejected.push_back(*problem);
       spdlog::warn("shot {} at {:.3f}°: {}", record.index, commanded, *problem);
       continue;
     }
-    record.triggered_at = utc_timestamp(triggered);
-    record.received_at = utc_timestamp(triggered + (Clock::now() - start));
+    record.triggered_at = scanfolder::utc_timestamp(triggered);
+    record.received_at = scanfolder::utc_timestamp(triggered + (Clock::now() - start));
     record.sharpness = quality.sharpness;
     record.mean_level = quality.mean_level;
     record.attempts = attempt + 1;
@@ -81,7 +81,7 @@ void shoot(ScanFolder& folder, camera::Camera& camera, ShotChecker& checker,
                    " tries" + reasons);
 }
 
-void capture_stepped(ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
+void capture_stepped(scanfolder::ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
                      ShotChecker& checker, const ScanOptions& options, ScanSummary& summary,
                      Clock::time_point run_start) {
   while (!folder.complete()) {
@@ -105,7 +105,7 @@ double ahead_of(double position, double target, int direction) {
   return wrapped;
 }
 
-void capture_continuous(ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
+void capture_continuous(scanfolder::ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
                         ShotChecker& checker, const ScanOptions& options, ScanSummary& summary,
                         Clock::time_point run_start) {
   const int direction = folder.manifest().direction;
@@ -136,12 +136,12 @@ void capture_continuous(ScanFolder& folder, Turntable& turntable, camera::Camera
 
 }  // namespace
 
-ScanSummary run_capture(ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
+ScanSummary run_capture(scanfolder::ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
                         const ScanOptions& options) {
   ScanSummary summary;
   const auto start = Clock::now();
   ShotChecker checker(options.checks);
-  for (const ShotRecord& shot : folder.shots()) checker.accept(shot.sharpness);
+  for (const scanfolder::ShotRecord& shot : folder.shots()) checker.accept(shot.sharpness);
   try {
     if (!folder.complete()) {
       if (options.home) turntable.home();

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sfm/colmap_model.h"
+#include "colmap/model.h"
 
 namespace mvs {
 namespace fs = std::filesystem;
@@ -11,19 +11,19 @@ size_t write_tie_points(const Workspace& ws, const std::vector<DepthNormalMap>& 
                         const std::vector<std::vector<size_t>>& sources,
                         const ConsistencyOptions& options, int step) {
   const fs::path sparse = ws.root / "sparse";
-  sfm::Model model = sfm::read_binary_model(sparse);
-  std::vector<sfm::Image*> images;  // in the workspace's view order
+  colmap::Model model = colmap::read_binary_model(sparse);
+  std::vector<colmap::Image*> images;  // in the workspace's view order
   for (auto& [id, image] : model.images) images.push_back(&image);
   uint64_t next_id = 1;
   for (const auto& [id, point] : model.points) next_id = std::max(next_id, id + 1);
   // Observations in the model camera's pixels, which may be larger than the dense images.
   auto observe = [&](size_t v, const Eigen::Vector3f& xy, uint64_t point_id) {
-    sfm::Image& image = *images[v];
-    const sfm::Camera& camera = model.cameras.at(image.camera_id);
+    colmap::Image& image = *images[v];
+    const colmap::Camera& camera = model.cameras.at(image.camera_id);
     const Eigen::Vector2d scale(double(camera.width) / ws.views[v].width(),
                                 double(camera.height) / ws.views[v].height());
     image.observations.push_back({xy.head<2>().cast<double>().cwiseProduct(scale), point_id});
-    return sfm::TrackElement{image.id, uint32_t(image.observations.size() - 1)};
+    return colmap::TrackElement{image.id, uint32_t(image.observations.size() - 1)};
   };
   size_t added = 0;
   for (size_t v = 0; v < ws.views.size(); ++v) {
@@ -35,7 +35,7 @@ size_t write_tie_points(const Workspace& ws, const std::vector<DepthNormalMap>& 
         if (d <= 0) continue;
         const Eigen::Vector3f world =
             ref.R.transpose() * (d * K_inv * Eigen::Vector3f(x, y, 1) - ref.t);
-        sfm::Point3D point;
+        colmap::Point3D point;
         point.id = next_id;
         point.xyz = world.cast<double>();
         for (size_t s : sources[v]) {
@@ -58,7 +58,7 @@ size_t write_tie_points(const Workspace& ws, const std::vector<DepthNormalMap>& 
     }
   }
   for (const char* name : {"cameras.bin", "images.bin", "points3D.bin"}) fs::remove(sparse / name);
-  sfm::write_text_model(model, sparse);
+  colmap::write_text_model(model, sparse);
   return added;
 }
 

@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "sfm/colmap_model.h"
+#include "colmap/model.h"
 
 namespace mvs {
 
@@ -40,16 +40,16 @@ View half_size(const View& view) {
 
 namespace {
 
-Eigen::Matrix3f pinhole(const sfm::Camera& camera) {
+Eigen::Matrix3f pinhole(const colmap::Camera& camera) {
   const std::vector<double>& p = camera.params;
   Eigen::Matrix3f K = Eigen::Matrix3f::Identity();
-  if (camera.model == sfm::CameraModel::kSimplePinhole) {
+  if (camera.model == colmap::CameraModel::kSimplePinhole) {
     K << p[0], 0, p[1], 0, p[0], p[2], 0, 0, 1;
-  } else if (camera.model == sfm::CameraModel::kPinhole) {
+  } else if (camera.model == colmap::CameraModel::kPinhole) {
     K << p[0], 0, p[2], 0, p[1], p[3], 0, 0, 1;
   } else {
     throw std::runtime_error("camera " + std::to_string(camera.id) + " is " +
-                             sfm::camera_model_name(camera.model) +
+                             colmap::camera_model_name(camera.model) +
                              ", not a pinhole: the dense workspace must be undistorted");
   }
   return K;
@@ -59,11 +59,11 @@ Eigen::Matrix3f pinhole(const sfm::Camera& camera) {
 
 Workspace load_workspace(const std::filesystem::path& root) {
   const auto sparse = root / "sparse";
-  if (!sfm::has_binary_model(sparse)) {
+  if (!colmap::has_binary_model(sparse)) {
     throw std::runtime_error("no undistorted model in " + sparse.string() +
                              " (run colmap image_undistorter first)");
   }
-  const sfm::Model model = sfm::read_binary_model(sparse);
+  const colmap::Model model = colmap::read_binary_model(sparse);
   Workspace ws;
   ws.root = root;
   std::map<uint64_t, uint32_t> point_index;
@@ -85,7 +85,7 @@ Workspace load_workspace(const std::filesystem::path& root) {
     bgr.convertTo(view.gray, CV_32F, 1.0 / 255);
     // image_undistorter --max_image_size shrinks the images, not the model's cameras: scale K as
     // COLMAP's own MVS does (Camera::Rescale).
-    const sfm::Camera& camera = model.cameras.at(image.camera_id);
+    const colmap::Camera& camera = model.cameras.at(image.camera_id);
     view.K.row(0) *= float(bgr.cols) / float(camera.width);
     view.K.row(1) *= float(bgr.rows) / float(camera.height);
     if (has_masks) {
@@ -95,8 +95,8 @@ Workspace load_workspace(const std::filesystem::path& root) {
       if (mask.size() != bgr.size()) throw std::runtime_error(mask_path.string() + ": wrong size");
       view.mask = mask > 127;
     }
-    for (const sfm::Observation& obs : image.observations) {
-      if (obs.point3d_id == sfm::Observation::kNoPoint) continue;
+    for (const colmap::Observation& obs : image.observations) {
+      if (obs.point3d_id == colmap::Observation::kNoPoint) continue;
       const auto found = point_index.find(obs.point3d_id);
       if (found == point_index.end()) continue;
       view.point_ids.push_back(found->second);

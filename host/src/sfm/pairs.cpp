@@ -6,6 +6,7 @@
 #include <set>
 
 namespace sfm {
+using colmap::VerifiedPair;
 
 std::vector<double> evenly_spaced_angles(size_t count) {
   std::vector<double> angles(count);

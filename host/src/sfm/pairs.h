@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "sfm/colmap_database.h"
+#include "colmap/database.h"
 
 namespace sfm {
 
@@ -32,7 +32,7 @@ std::vector<IndexPair> turntable_pairs(const std::vector<double>& angles_deg, si
 // whose angles differ by min_deg..max_deg (well apart, so the first points have depth); nullopt
 // when there is none.
 std::optional<IndexPair> choose_initial_pair(const std::vector<double>& angles_deg,
-                                             const std::map<IndexPair, VerifiedPair>& verified,
+                                             const std::map<IndexPair, colmap::VerifiedPair>& verified,
                                              double min_deg, double max_deg);
 
 }  // namespace sfm

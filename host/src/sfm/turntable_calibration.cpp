@@ -9,9 +9,17 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sfm/ring_fit.h"
+#include "geometry/ring_fit.h"
 
 namespace sfm {
+using colmap::Camera;
+using colmap::CameraModel;
+using colmap::Image;
+using colmap::Model;
+using colmap::camera_model_name;
+using geometry::Pose;
+using geometry::RingFit;
+using geometry::fit_ring;
 namespace {
 
 using nlohmann::json;
@@ -55,8 +63,8 @@ Eigen::Matrix3d rotation_from_json(const json& rows) {
 }
 
 // Intrinsics of a COLMAP camera, in the forms a calibration stores.
-scan::CameraIntrinsics intrinsics_of(const Camera& camera) {
-  scan::CameraIntrinsics intrinsics;
+scanfolder::CameraIntrinsics intrinsics_of(const Camera& camera) {
+  scanfolder::CameraIntrinsics intrinsics;
   intrinsics.width = static_cast<int>(camera.width);
   intrinsics.height = static_cast<int>(camera.height);
   const std::vector<double>& p = camera.params;
@@ -114,7 +122,7 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
                                          const std::vector<double>& commanded_deg,
                                          const std::vector<bool>& upside_down,
                                          const Eigen::Vector3d& object_center,
-                                         const scan::CameraIntrinsics& camera,
+                                         const scanfolder::CameraIntrinsics& camera,
                                          const std::string& source) {
   if (poses.size() != commanded_deg.size() || poses.size() != upside_down.size()) {
     throw std::invalid_argument("calibration needs one angle and one flag per pose");
@@ -155,7 +163,7 @@ TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
   return cal;
 }
 
-TurntableCalibration calibrate_from_model(const scan::ScanInput& input, const Model& model,
+TurntableCalibration calibrate_from_model(const scanfolder::ScanInput& input, const Model& model,
                                           const std::string& source) {
   if (model.cameras.size() != 1) throw std::runtime_error("the model has more than one camera");
   std::map<std::string, const Image*> by_name;
@@ -163,7 +171,7 @@ TurntableCalibration calibrate_from_model(const scan::ScanInput& input, const Mo
   std::vector<Pose> poses;
   std::vector<double> angles;
   std::vector<bool> flips;
-  for (const scan::Shot& shot : input.shots) {
+  for (const scanfolder::Shot& shot : input.shots) {
     const auto found = by_name.find(shot.name);
     if (found == by_name.end() || !shot.commanded_deg) continue;
     poses.push_back({found->second->rotation.toRotationMatrix(), found->second->translation});
@@ -222,7 +230,7 @@ TurntableCalibration load_calibration(const std::filesystem::path& path) {
     TurntableCalibration cal;
     cal.source = doc.value("source", "");
     cal.images = doc.value("images", 0);
-    cal.camera = doc.at("camera").get<scan::CameraIntrinsics>();
+    cal.camera = doc.at("camera").get<scanfolder::CameraIntrinsics>();
     const json& ring = doc.at("ring");
     cal.radius = ring.at("radius").get<double>();
     cal.height = ring.at("height").get<double>();

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "scan/scan_folder.h"
-#include "sfm/colmap_model.h"
-#include "sfm/pose.h"
+#include "scanfolder/scan_input.h"
+#include "colmap/model.h"
+#include "geometry/pose.h"
 
 namespace sfm {
 
 struct TurntableCalibration {
-  scan::CameraIntrinsics camera;
+  scanfolder::CameraIntrinsics camera;
   double radius = 0;   // camera centre's distance from the axis
   double height = 0;   // camera centre above the origin, along z
   int angle_sign = 1;  // the camera's angle about z is angle_sign * commanded angle
@@ -35,25 +35,25 @@ struct TurntableCalibration {
 
   // The camera's pose in the turntable frame at a commanded angle; upside_down turns the camera
   // 180° about its optical axis.
-  Pose pose_at(double commanded_deg, bool upside_down = false) const;
+  geometry::Pose pose_at(double commanded_deg, bool upside_down = false) const;
 };
 
 // Fits the calibration from >= 3 posed shots (poses world to camera, one commanded angle and one
 // upside-down flag per pose). `object_center` is any point of the object near the axis (the
 // median of the sparse points; the world origin for reference poses). Throws
 // std::invalid_argument when the poses do not make a ring.
-TurntableCalibration calibrate_turntable(const std::vector<Pose>& poses,
+TurntableCalibration calibrate_turntable(const std::vector<geometry::Pose>& poses,
                                          const std::vector<double>& commanded_deg,
                                          const std::vector<bool>& upside_down,
                                          const Eigen::Vector3d& object_center,
-                                         const scan::CameraIntrinsics& camera,
+                                         const scanfolder::CameraIntrinsics& camera,
                                          const std::string& source);
 
 // The calibration of a structure-from-motion model: its registered shots with commanded angles,
 // the median of its points as the object's centre, its camera. Throws std::runtime_error for
 // fewer than 3 such shots or a camera model a calibration cannot hold, std::invalid_argument
 // when the centres make no ring.
-TurntableCalibration calibrate_from_model(const scan::ScanInput& input, const Model& model,
+TurntableCalibration calibrate_from_model(const scanfolder::ScanInput& input, const colmap::Model& model,
                                           const std::string& source);
 
 // Centres further off their ring than this share of its radius are not a turntable ring.

@@ -1,6 +1,6 @@
 # --- Virtual camera and camera server (scanhost_sim_camera) ----------------------------------
-# The scene on the platter, its software renderer, exposures (blur, noise, JPEG), ground truth,
-# and the network camera server of protocol/CAMERA.md.
+# The scene on the platter, its software renderer, exposures (blur, noise, JPEG), what each
+# capture truly saw, and the network camera server of protocol/CAMERA.md.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(TBB CONFIG REQUIRED)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io)
@@ -17,33 +17,27 @@ add_library(scanhost_sim_camera STATIC
   render_texture.cpp
   render_exposure.cpp
   render_camera.cpp
-  ground_truth.cpp
+  capture_truth.cpp
   camera_server.cpp)
 target_include_directories(scanhost_sim_camera PUBLIC ${SCANHOST_SRC})
 target_include_directories(scanhost_sim_camera SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(scanhost_sim_camera PUBLIC opencv_core opencv_imgproc opencv_imgcodecs
                       TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
-                      scanhost_camera scanhost_profile OpenSSL::Crypto ZLIB::ZLIB)
-# --- end of the virtual camera block ---------------------------------------------------------
+                      scanhost_camera scanhost_profile scanhost_scanfolder OpenSSL::Crypto ZLIB::ZLIB)
 
 # --- Simulated turntable (scanhost_sim) --------------------------------------------------------
 # Platter physics, the host-built firmware core on a simulated HAL (or the real .elf in simavr),
-# the pty, fault injection and `scanhost sim`.
+# the pty and fault injection.
 add_library(scanhost_sim STATIC
-  platter.cpp
+  platter_physics.cpp
   platter_history.cpp
   serial_faults.cpp
   sim_hal.cpp
   simulator.cpp
   simulator_avr.cpp
-  simulator_pty.cpp
-  sim_command.cpp)
+  simulator_pty.cpp)
 target_include_directories(scanhost_sim PUBLIC ${SCANHOST_SRC})
 target_link_libraries(scanhost_sim PUBLIC scanhost_profile scanhost_sim_camera firmware_core
-                      CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:turntable_simavr>)
+                      $<TARGET_NAME_IF_EXISTS:turntable_simavr>)
 target_compile_definitions(scanhost_sim PRIVATE
-  $<$<TARGET_EXISTS:turntable_simavr>:SCANNER_HAVE_SIMAVR>
-  SCANNER_MACHINE_PROFILE="${MACHINE_PROFILE}"
-  SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
-target_link_libraries(scanhost PRIVATE scanhost_sim)
-# --- end of the simulated turntable block -------------------------------------------------------
+  $<$<TARGET_EXISTS:turntable_simavr>:SCANNER_HAVE_SIMAVR>)

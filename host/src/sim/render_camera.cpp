@@ -4,7 +4,7 @@
 #include <cmath>
 #include <thread>
 
-#include "sim/ground_truth.h"
+#include "sim/capture_truth.h"
 
 namespace sim {
 

@@ -15,7 +15,7 @@
 
 #include "profile/machine_profile.h"
 #include "sim/camera_server.h"
-#include "sim/platter.h"
+#include "sim/platter_physics.h"
 #include "sim/platter_history.h"
 #include "sim/render_camera.h"
 #include "sim/scene.h"

@@ -1,11 +1,11 @@
-// The real firmware image on the simulated ATmega328P (firmware/simavr's SimulatedBoard): its
+// The real firmware image on the simulated ATmega328P (host/src/simavr's SimulatedBoard): its
 // L298N pins move the platter, the platter's switches and encoder drive its input pins.
 #include <stdexcept>
 
 #include "sim/simulator_chip.h"
 
 #ifdef SCANNER_HAVE_SIMAVR
-#include "simulated_board.h"
+#include "simavr/simulated_board.h"
 
 namespace sim {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/platter.h"
+#include "sim/platter_physics.h"
 
 namespace sim {
 

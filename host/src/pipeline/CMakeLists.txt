@@ -1,0 +1,12 @@
+# The reconstruction as stages and the orchestrator that owns the workspace and writes
+# metrics.json once.
+find_package(fmt CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+add_library(scanhost_pipeline STATIC
+  dense_stage.cpp metrics_json.cpp reconstruction.cpp workspace.cpp)
+target_include_directories(scanhost_pipeline PUBLIC ${SCANHOST_SRC})
+target_compile_definitions(scanhost_pipeline PRIVATE SCANNER_DEFAULT_PROFILE="${MACHINE_PROFILE}")
+target_link_libraries(scanhost_pipeline PUBLIC scanhost_sfm scanhost_mvs scanhost_cloud
+  scanhost_evaluation scanhost_scanfolder PRIVATE fmt::fmt nlohmann_json::nlohmann_json
+  opencv_core opencv_imgcodecs)

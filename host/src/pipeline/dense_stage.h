@@ -1,0 +1,55 @@
+// The dense stage of a reconstruction: dense stereo on the sparse model (mvs/dense_stereo.h),
+// the platter cut along the camera ring's axis (optional), DBSCAN, SOR and radius cleanup
+// (cloud::clean) into <workspace>/cloud.ply, and optionally COLMAP's poisson_mesher into
+// <workspace>/mesh.ply.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cloud/clean.h"
+#include "cloud/platter_removal.h"
+#include "colmap/model.h"
+#include "mvs/dense_stereo.h"
+
+namespace pipeline {
+
+struct DenseOptions {
+  std::filesystem::path workspace;  // holds sparse/ and, when masks were made, masks/
+  std::filesystem::path image_dir;  // the images the sparse model names
+  int max_image_size = 640;         // longest side of the dense images (0: as captured)
+  mvs::MvsOptions mvs;
+  // Cut the turntable's platter (cloud/platter_removal.h) before the cleanup; the axis and the
+  // cameras' side come from the sparse model's camera ring. Off for data sets shot without one.
+  bool remove_platter = false;
+  cloud::PlatterOptions platter;
+  cloud::CleanOptions clean;
+  int fusion_min_pixels = 5;  // stereo_fusion's min_num_pixels (COLMAP's default)
+  bool mesh = false;
+  std::optional<int> mesh_trim;     // poisson_mesher's trim; default from the cloud's size
+  std::optional<bool> colmap_cuda;  // default: ask `colmap -h`
+  std::string colmap = "colmap";
+  int threads = 2;
+};
+
+struct DenseResult {
+  std::string engine;  // "cpu-patchmatch" or "colmap-patch_match_stereo"
+  mvs::MvsSummary mvs;  // CPU engine only
+  size_t fused_points = 0;
+  cloud::CleanReport clean;
+  std::vector<colmap::StageTiming> stages;  // every stage, COLMAP's and the project's
+  std::filesystem::path cloud;              // <workspace>/cloud.ply
+  std::optional<std::filesystem::path> mesh;
+  double seconds = 0;
+};
+
+// Runs the dense stage. Throws colmap::ColmapError (a COLMAP stage failed or colmap is missing)
+// or std::runtime_error (no sparse model, empty cloud, ...) with a message for the user.
+DenseResult run_dense(const DenseOptions& options, const mvs::Progress& progress);
+
+// poisson_mesher's trim for a cloud of `points` points: its default (10) empties small clouds.
+int poisson_trim_for(size_t points);
+
+}  // namespace pipeline

@@ -1,0 +1,57 @@
+#include "pipeline/metrics_json.h"
+
+#include "scanfolder/scan_writer.h"
+
+namespace pipeline {
+using nlohmann::json;
+
+namespace {
+
+json dense_json(const DenseResult& r) {
+  json dense = {{"engine", r.engine},
+                {"fused_points", r.fused_points},
+                {"cloud", r.cloud.string()},
+                {"total_seconds", r.seconds},
+                {"eps", r.clean.eps}};
+  if (r.mesh) dense["mesh"] = r.mesh->string();
+  if (r.mvs.views) {
+    dense["mvs"] = {{"views", r.mvs.views},
+                    {"seconds", r.mvs.seconds},
+                    {"seconds_per_view", r.mvs.seconds_per_view},
+                    {"depth_pixels", r.mvs.depth_pixels}};
+  }
+  for (const auto& step : r.clean.steps) {
+    dense["cleanup"].push_back({{"step", step.name},
+                                {"points_before", step.before},
+                                {"points_after", step.after},
+                                {"seconds", step.seconds},
+                                {"detail", step.detail}});
+  }
+  for (const auto& stage : r.stages) {
+    dense["stages"].push_back({{"name", stage.name}, {"seconds", stage.seconds}});
+  }
+  return dense;
+}
+
+json ground_truth_json(const evaluation::GroundTruthReport& report) {
+  json block = evaluation::to_json(report.accuracy);
+  block["aligned_cameras"] = report.fit.cameras;
+  block["camera_rms"] = report.fit.camera_rms;
+  block["scale"] = report.fit.alignment.scale;
+  return block;
+}
+
+}  // namespace
+
+json to_json(const ReconstructionMetrics& m) {
+  json doc = evaluation::to_json(m.sparse);
+  if (m.dense) doc["dense"] = dense_json(*m.dense);
+  if (m.ground_truth) doc["ground_truth"] = ground_truth_json(*m.ground_truth);
+  return doc;
+}
+
+void write_metrics_json(const ReconstructionMetrics& metrics, const std::filesystem::path& path) {
+  scanfolder::write_file_atomically(path, to_json(metrics).dump(2) + "\n");
+}
+
+}  // namespace pipeline

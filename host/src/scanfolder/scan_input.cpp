@@ -1,0 +1,164 @@
+#include "scanfolder/scan_input.h"
+
+#include "scanfolder/records.h"
+#include "scanfolder/scan_writer.h"
+#include "util/text_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace scanfolder {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+using util::read_text;
+
+// The image a journal record names, checked: inside the folder once links are resolved, a
+// regular file, the bytes the journal's checksum was taken of.
+Shot shot_from_record(const ShotRecord& record, const fs::path& root) {
+  const fs::path path = root / record.file;
+  if (!fs::exists(path)) throw std::runtime_error("image " + path.string() + " is missing");
+  const fs::path real = fs::canonical(path), real_root = fs::canonical(root);
+  const auto [end, unused] = std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
+  if (end != real_root.end()) {
+    throw std::runtime_error("image " + path.string() + " leads outside the scan folder (to " +
+                             real.string() + ")");
+  }
+  if (!fs::is_regular_file(real)) {
+    throw std::runtime_error("image " + path.string() + " is not a regular file");
+  }
+  if (!record.sha256.empty()) {
+    const std::string bytes = read_text(real);
+    if (sha256_hex(bytes.data(), bytes.size()) != record.sha256) {
+      throw std::runtime_error("image " + path.string() +
+                               " does not match its checksum in the journal: it was changed");
+    }
+  }
+  Shot shot;
+  shot.index = record.index;
+  shot.name = record.file;
+  shot.commanded_deg = record.commanded_deg;
+  shot.reported_deg = record.reported_deg;
+  return shot;
+}
+
+}  // namespace
+
+bool ScanInput::has_angles() const {
+  return !shots.empty() && std::all_of(shots.begin(), shots.end(),
+                                       [](const Shot& s) { return s.commanded_deg.has_value(); });
+}
+
+bool is_image_file(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".tif" || ext == ".tiff" ||
+         ext == ".bmp" || ext == ".ppm" || ext == ".pgm";
+}
+
+void to_json(json& j, const CameraIntrinsics& camera) {
+  j = json{{"model", camera.model}, {"width", camera.width}, {"height", camera.height},
+           {"fx", camera.fx},       {"fy", camera.fy},       {"cx", camera.cx},
+           {"cy", camera.cy}};
+  if (camera.model == "SIMPLE_RADIAL") j["k1"] = camera.k1;
+}
+
+void from_json(const json& j, CameraIntrinsics& camera) {
+  camera.model = j.value("model", std::string("PINHOLE"));
+  if (camera.model != "PINHOLE" && camera.model != "SIMPLE_RADIAL") {
+    throw std::runtime_error("camera model must be PINHOLE or SIMPLE_RADIAL, not " + camera.model);
+  }
+  camera.width = j.at("width").get<int>();
+  camera.height = j.at("height").get<int>();
+  camera.fx = j.at("fx").get<double>();
+  camera.fy = j.value("fy", camera.fx);
+  camera.cx = j.value("cx", camera.width / 2.0);
+  camera.cy = j.value("cy", camera.height / 2.0);
+  camera.k1 = j.value("k1", 0.0);
+  if (camera.width <= 0 || camera.height <= 0 || camera.fx <= 0 || camera.fy <= 0) {
+    throw std::runtime_error("camera width, height, fx and fy must be positive");
+  }
+}
+
+ScanInput read_scan_folder(const fs::path& dir) {
+  ScanInput input;
+  input.root = dir;
+  input.image_dir = dir;
+  input.is_scan_folder = true;
+
+  const ScanManifest manifest = read_manifest(dir);
+  if (!manifest.intrinsics.is_null()) {
+    try {
+      input.camera = manifest.intrinsics.get<CameraIntrinsics>();
+    } catch (const std::exception& e) {
+      throw std::runtime_error((dir / "scan.json").string() + ": intrinsics: " + e.what());
+    }
+  }
+
+  const fs::path journal = dir / "journal.jsonl";
+  std::istringstream lines(read_text(journal));
+  std::string line;
+  std::set<std::string> files;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      const ShotRecord record = record_from_json(json::parse(line));
+      if (record.index != static_cast<int>(input.shots.size())) {
+        throw std::runtime_error("index " + std::to_string(record.index) + ", expected " +
+                                 std::to_string(input.shots.size()));
+      }
+      if (!files.insert(fs::path(record.file).lexically_normal().string()).second) {
+        throw std::runtime_error("image " + record.file + " is named by an earlier record too");
+      }
+      input.shots.push_back(shot_from_record(record, dir));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(journal.string() + " line " + std::to_string(number) + ": " +
+                               e.what());
+    }
+  }
+  if (input.shots.empty()) throw std::runtime_error(journal.string() + ": no shots");
+  const int declared = manifest.images;
+  if (declared != static_cast<int>(input.shots.size())) {
+    throw std::runtime_error((dir / "scan.json").string() + " declares " + std::to_string(declared) +
+                             " images but the journal lists " + std::to_string(input.shots.size()));
+  }
+  if (fs::is_regular_file(dir / "background.jpg")) input.background = dir / "background.jpg";
+  return input;
+}
+
+ScanInput read_image_folder(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": not a folder");
+  ScanInput input;
+  input.root = dir;
+  input.image_dir = dir;
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    if (entry.is_regular_file() && is_image_file(entry.path())) {
+      names.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(names.begin(), names.end());
+  if (names.empty()) throw std::runtime_error(dir.string() + ": no images (jpg, png, tif)");
+  for (size_t i = 0; i < names.size(); ++i) {
+    Shot shot;
+    shot.index = static_cast<int>(i);
+    shot.name = names[i];
+    input.shots.push_back(shot);
+  }
+  return input;
+}
+
+ScanInput open_input(const fs::path& dir) {
+  if (fs::is_regular_file(dir / "scan.json")) return read_scan_folder(dir);
+  return read_image_folder(dir);
+}
+
+}  // namespace scanfolder
