@@ -2,6 +2,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Where the tests find data: the repository's own (the bunny) and ../shared's (the Middlebury
+# rings; tests that need them skip, naming what is missing).
+add_compile_definitions(SCANNER_DATA_DIR="${SCANNER_DATA_DIR}"
+                        SCANNER_PROJECT_DATA_DIR="${SCANNER_PROJECT_DATA_DIR}")
+
 # Every test carries exactly one of these labels (labels.every_test_has_one checks it):
 #   unit         in process and quick: no external program (COLMAP, simavr, OpenSCAD, admesh, the
 #                AVR binutils, not even /bin/false as a stand-in), no scanhost binary, no pty or
@@ -113,6 +118,14 @@ else()
   set_tests_properties(format.clang_format PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
 endif()
 set_tests_properties(format.clang_format PROPERTIES LABELS unit)
+
+# The host's layers (host/CMakeLists.txt, host/src/README.md): a folder includes only folders
+# below it, each CMake list builds only its own folder, the firmware includes no host code.
+string(REPLACE ";" "," host_layers "${SCANHOST_LAYERS}")
+add_test(NAME layers.host_includes_only_lower_layers
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DLAYERS=${host_layers}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(layers.host_includes_only_lower_layers PROPERTIES LABELS unit)
 
 # Every CTest test of the tree has exactly one label of SCANNER_TEST_LABELS, and every exception
 # named in a scanner_gtest() call still matches a test (read from the built tree by ctest

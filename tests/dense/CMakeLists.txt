@@ -4,9 +4,9 @@ add_executable(dense_cloud_tests cloud_test.cpp ply_test.cpp platter_test.cpp)
 target_link_libraries(dense_cloud_tests PRIVATE scanhost_cloud GTest::gtest_main)
 scanner_gtest(dense_cloud_tests unit)
 
-# The cloud against a ground-truth mesh (report/cloud_accuracy.h, ground_truth_cloud.h).
+# The cloud against a ground-truth mesh (evaluation/cloud_accuracy.h, ground_truth_accuracy.h).
 add_executable(dense_accuracy_tests cloud_accuracy_test.cpp)
-target_link_libraries(dense_accuracy_tests PRIVATE scanhost_report GTest::gtest_main)
+target_link_libraries(dense_accuracy_tests PRIVATE scanhost_pipeline GTest::gtest_main)
 scanner_gtest(dense_accuracy_tests unit)
 
 add_library(dense_synthetic STATIC synthetic_scene.cpp)
@@ -19,8 +19,7 @@ scanner_gtest(dense_mvs_tests unit
               RunMvs.WritesMapsThatFuseOntoTheSphere)
 
 add_executable(dense_pipeline_tests dense_pipeline_test.cpp)
-target_link_libraries(dense_pipeline_tests PRIVATE scanhost_mvs GTest::gtest_main)
-target_compile_definitions(dense_pipeline_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+target_link_libraries(dense_pipeline_tests PRIVATE scanhost_pipeline GTest::gtest_main)
 # The whole dense stage on templeSparseRing; the CUDA wrapper stops at patch_match_stereo, and
 # the bad inputs run `false` as their colmap.
 scanner_gtest(dense_pipeline_tests e2e
@@ -32,9 +31,8 @@ scanner_gtest(dense_pipeline_tests e2e
 if(TARGET scanhost_sim_camera)
   add_executable(dense_bunny_tests bunny_scan_test.cpp ../sfm/sim_scan_writer.cpp)
   target_include_directories(dense_bunny_tests PRIVATE ../sfm)
-  target_link_libraries(dense_bunny_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
+  target_link_libraries(dense_bunny_tests PRIVATE scanhost_pipeline scanhost_sim_camera
     GTest::gtest_main)
-  target_compile_definitions(dense_bunny_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
   scanner_gtest(dense_bunny_tests e2e PROPERTIES TIMEOUT 600)
 else()
   add_test(NAME dense_bunny_skipped COMMAND ${CMAKE_COMMAND} -E echo
@@ -52,8 +50,7 @@ if(TARGET scanhost_sim_camera)
   # The whole dense stage on an 80-view bunny scan rendered at 1280x960 (about 20 min here).
   add_executable(bench_dense_stage EXCLUDE_FROM_ALL bench_dense_stage.cpp ../sfm/sim_scan_writer.cpp)
   target_include_directories(bench_dense_stage PRIVATE ../sfm)
-  target_link_libraries(bench_dense_stage PRIVATE scanhost_sfm_commands scanhost_sim_camera)
-  target_compile_definitions(bench_dense_stage PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+  target_link_libraries(bench_dense_stage PRIVATE scanhost_pipeline scanhost_sim_camera)
   add_custom_target(bench-dense COMMAND bench_dense COMMAND bench_dense_stage
     DEPENDS bench_dense bench_dense_stage USES_TERMINAL
     COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points; the dense stage of an 80-view scan")

@@ -17,7 +17,7 @@
 #include "cloud/dbscan.h"
 #include "cloud/outliers.h"
 #include "synthetic_scene.h"
-#include "mvs/dense.h"
+#include "mvs/dense_stereo.h"
 
 namespace {
 

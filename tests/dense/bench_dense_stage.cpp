@@ -16,7 +16,7 @@
 #include <sstream>
 #include <string>
 
-#include "sfm/commands.h"
+#include "pipeline/reconstruction.h"
 #include "sim_scan_writer.h"
 
 namespace fs = std::filesystem;
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   const int shots = argc > 1 ? std::stoi(argv[1]) : 80;
   const int width = argc > 2 ? std::stoi(argv[2]) : 1280;
   const fs::path scan = argc > 3 ? fs::path(argv[3]) : fs::temp_directory_path() / "bench-dense-stage";
-  const fs::path bunny = fs::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+  const fs::path bunny = fs::path(SCANNER_PROJECT_DATA_DIR) / "meshes" / "bunny.ply";
   if (!fs::is_regular_file(bunny)) {
     std::fprintf(stderr, "bench_dense_stage: reference data missing: %s\n", bunny.c_str());
     return 1;
@@ -50,17 +50,17 @@ int main(int argc, char** argv) {
   sfm_test::write_sim_scan(scan, options);
 
   std::ostringstream log;
-  sfm::CalibrateCommand calibrate;
+  pipeline::CalibrateCommand calibrate;
   calibrate.input = scan;
   calibrate.ground_truth = scan / "truth_par.txt";
   calibrate.calibration = scan / "turntable.calibration.json";
-  if (sfm::run_calibrate(calibrate, log, std::cerr) != 0) return 1;
-  sfm::ReconstructCommand reconstruct;
+  if (pipeline::run_calibrate(calibrate, log, std::cerr) != 0) return 1;
+  pipeline::ReconstructCommand reconstruct;
   reconstruct.input = scan;
   reconstruct.calibration = calibrate.calibration;
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
-  if (sfm::run_reconstruct(reconstruct, log, std::cerr) != 0) {
+  if (pipeline::run_reconstruct(reconstruct, log, std::cerr) != 0) {
     std::cerr << log.str();
     return 1;
   }

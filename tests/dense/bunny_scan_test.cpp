@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sfm/commands.h"
+#include "pipeline/reconstruction.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
 
@@ -36,16 +36,16 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   sfm_test::write_sim_scan(scan, options);
 
   std::ostringstream out, err;
-  sfm::CalibrateCommand calibrate;
+  pipeline::CalibrateCommand calibrate;
   calibrate.input = scan;
   calibrate.ground_truth = scan / "truth_par.txt";
   calibrate.calibration = scan / "turntable.calibration.json";
-  ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
+  ASSERT_EQ(pipeline::run_calibrate(calibrate, out, err), 0) << err.str();
 
-  sfm::ReconstructCommand reconstruct;
+  pipeline::ReconstructCommand reconstruct;
   reconstruct.input = scan;
   reconstruct.calibration = calibrate.calibration;
-  ASSERT_EQ(sfm::run_reconstruct(reconstruct, out, err), 0) << out.str() << err.str();
+  ASSERT_EQ(pipeline::run_reconstruct(reconstruct, out, err), 0) << out.str() << err.str();
   const nlohmann::json metrics =
       nlohmann::json::parse(std::ifstream(scan / "reconstruction" / "metrics.json"));
   ASSERT_TRUE(metrics.contains("ground_truth")) << out.str();

@@ -12,14 +12,15 @@
 #include <random>
 
 #include "cloud/ply.h"
-#include "report/cloud_accuracy.h"
-#include "report/ground_truth_cloud.h"
-#include "report/mesh_distance.h"
+#include "evaluation/cloud_accuracy.h"
+#include "evaluation/ground_truth_accuracy.h"
+#include "pipeline/metrics_json.h"
+#include "evaluation/mesh_distance.h"
 
 namespace {
 namespace fs = std::filesystem;
-using report::AccuracyOptions;
-using report::measure_accuracy;
+using evaluation::AccuracyOptions;
+using evaluation::measure_accuracy;
 
 // A unit icosahedron subdivided `levels` times, scaled to `radius`.
 cloud::TriangleMesh icosphere(int levels, float radius) {
@@ -73,19 +74,19 @@ std::vector<Eigen::Vector3f> offset_points(const cloud::TriangleMesh& mesh, size
 
 TEST(PointTriangleDistance, InsideOnAnEdgeAndBeyondAVertex) {
   const Eigen::Vector3d a(0, 0, 0), b(4, 0, 0), c(0, 3, 0);
-  EXPECT_NEAR(report::point_triangle_distance({1, 1, 2}, a, b, c), 2, 1e-12);
-  EXPECT_NEAR(report::point_triangle_distance({2, -1, 0}, a, b, c), 1, 1e-12);   // below edge ab
-  EXPECT_NEAR(report::point_triangle_distance({-3, -4, 0}, a, b, c), 5, 1e-12);  // beyond a
+  EXPECT_NEAR(evaluation::point_triangle_distance({1, 1, 2}, a, b, c), 2, 1e-12);
+  EXPECT_NEAR(evaluation::point_triangle_distance({2, -1, 0}, a, b, c), 1, 1e-12);   // below edge ab
+  EXPECT_NEAR(evaluation::point_triangle_distance({-3, -4, 0}, a, b, c), 5, 1e-12);  // beyond a
   // Beyond the hypotenuse bc (normal (3, 4)/5 from its midpoint (2, 1.5)), 1 up.
-  EXPECT_NEAR(report::point_triangle_distance({2 + 0.6, 1.5 + 0.8, 1}, a, b, c), std::sqrt(2.0),
+  EXPECT_NEAR(evaluation::point_triangle_distance({2 + 0.6, 1.5 + 0.8, 1}, a, b, c), std::sqrt(2.0),
               1e-12);
   // A degenerate (line) triangle is its segment.
-  EXPECT_NEAR(report::point_triangle_distance({1, 2, 0}, a, b, b), 2, 1e-12);
+  EXPECT_NEAR(evaluation::point_triangle_distance({1, 2, 0}, a, b, b), 2, 1e-12);
 }
 
 TEST(MeshDistance, EqualsTheNearestOfAllTrianglesNearAndFar) {
   const cloud::TriangleMesh mesh = icosphere(2, 10);
-  const report::MeshDistance distance(mesh);
+  const evaluation::MeshDistance distance(mesh);
   std::mt19937 random(7);
   std::normal_distribution<float> normal(0, 1);
   std::uniform_real_distribution<float> radius(0, 25);
@@ -95,7 +96,7 @@ TEST(MeshDistance, EqualsTheNearestOfAllTrianglesNearAndFar) {
         radius(random);
     double brute = 1e30;
     for (const Eigen::Vector3i& t : mesh.triangles) {
-      brute = std::min(brute, report::point_triangle_distance(p.cast<double>(),
+      brute = std::min(brute, evaluation::point_triangle_distance(p.cast<double>(),
                                                               mesh.vertices[t[0]].cast<double>(),
                                                               mesh.vertices[t[1]].cast<double>(),
                                                               mesh.vertices[t[2]].cast<double>()));
@@ -112,7 +113,7 @@ TEST(CloudAccuracy, PointsAtKnownOffsetsGiveTheirDistancesAndPrecision) {
   std::vector<Eigen::Vector3f> points = offset_points(mesh, 700, 0.2f, 1);
   for (const auto& p : offset_points(mesh, 200, 0.6f, 2)) points.push_back(p);
   for (const auto& p : offset_points(mesh, 100, 2.0f, 3)) points.push_back(p);
-  const report::CloudAccuracy a = measure_accuracy(points, mesh, options);
+  const evaluation::CloudAccuracy a = measure_accuracy(points, mesh, options);
   EXPECT_EQ(a.points, 1000u);
   EXPECT_NEAR(a.accuracy_mean, 0.7 * 0.2 + 0.2 * 0.6 + 0.1 * 2.0, 1e-4);
   EXPECT_NEAR(a.accuracy_median, 0.2, 1e-4);
@@ -124,7 +125,7 @@ TEST(CloudAccuracy, PointsAtKnownOffsetsGiveTheirDistancesAndPrecision) {
 
   // Ten points at 10 τ are the background left.
   for (const auto& p : offset_points(mesh, 10, 10.0f, 4)) points.push_back(p);
-  const report::CloudAccuracy with_far = measure_accuracy(points, mesh, options);
+  const evaluation::CloudAccuracy with_far = measure_accuracy(points, mesh, options);
   EXPECT_EQ(with_far.far_points, 10u);
   EXPECT_NEAR(with_far.far_ratio, 10.0 / 1010, 1e-12);
 }
@@ -135,8 +136,8 @@ TEST(CloudAccuracy, HalfCoveredSphereIsHalfComplete) {
   for (const auto& p : all) {
     if (p.z() > 0) upper.push_back(p);
   }
-  const report::CloudAccuracy full = measure_accuracy(all, mesh);
-  const report::CloudAccuracy half = measure_accuracy(upper, mesh);
+  const evaluation::CloudAccuracy full = measure_accuracy(all, mesh);
+  const evaluation::CloudAccuracy half = measure_accuracy(upper, mesh);
   EXPECT_GT(full.completeness, 0.99);
   EXPECT_NEAR(half.completeness, 0.5, 0.02);
   EXPECT_DOUBLE_EQ(half.recall, half.completeness);
@@ -169,7 +170,7 @@ void write_mesh_ply(const cloud::TriangleMesh& mesh, const fs::path& path) {
 TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
   const fs::path root = fs::path(::testing::TempDir()) / "ground_truth_cloud";
   fs::remove_all(root);
-  EXPECT_FALSE(report::read_scan_ground_truth(root).has_value());  // no groundtruth/: nothing
+  EXPECT_FALSE(evaluation::read_scan_ground_truth(root).has_value());  // no groundtruth/: nothing
   fs::create_directories(root / "groundtruth" / "cameras");
   const cloud::TriangleMesh mesh = icosphere(3, 40);
   write_mesh_ply(mesh, root / "groundtruth" / "object.ply");
@@ -179,7 +180,7 @@ TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
   const Eigen::Matrix3d turn =
       Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d shift(3, -1, 2);
-  sfm::Model model;
+  colmap::Model model;
   for (int i = 0; i < 12; ++i) {
     const double angle = 2 * M_PI * i / 12;
     const Eigen::Vector3d centre(400 * std::cos(angle), 400 * std::sin(angle), 150);
@@ -189,7 +190,7 @@ TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
     r.row(0) = right;
     r.row(1) = forward.cross(right);
     r.row(2) = forward;
-    const sfm::Pose truth = sfm::Pose::from_center(r, centre);
+    const geometry::Pose truth = geometry::Pose::from_center(r, centre);
     char stem[8];
     std::snprintf(stem, sizeof stem, "%04d", i);
     std::ofstream(root / "groundtruth" / "cameras" / (std::string(stem) + ".json"))
@@ -201,7 +202,7 @@ TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
                           {"t",
                            {truth.translation.x(), truth.translation.y(), truth.translation.z()}}}
                .dump();
-    sfm::Image image;
+    colmap::Image image;
     image.id = static_cast<uint32_t>(i + 1);
     image.name = std::string(stem) + ".jpg";
     const Eigen::Matrix3d model_rotation = r * turn.transpose();
@@ -215,12 +216,12 @@ TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
   }
   cloud::write_ply(cloud, root / "cloud.ply");
 
-  const auto truth = report::read_scan_ground_truth(root);
+  const auto truth = evaluation::read_scan_ground_truth(root);
   ASSERT_TRUE(truth.has_value());
   EXPECT_EQ(truth->poses.size(), 12u);
   EXPECT_EQ(truth->mesh.triangles.size(), mesh.triangles.size());
-  const report::GroundTruthReport judged =
-      report::measure_against_ground_truth(root / "cloud.ply", model, *truth);
+  const evaluation::GroundTruthReport judged =
+      evaluation::measure_against_ground_truth(root / "cloud.ply", model, *truth);
   EXPECT_EQ(judged.fit.cameras, 12);
   EXPECT_LT(judged.fit.camera_rms, 1e-3);
   EXPECT_NEAR(judged.fit.alignment.scale, 1 / scale, 1e-6);
@@ -229,7 +230,7 @@ TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
   EXPECT_GT(judged.accuracy.fscore, 0.99);
   EXPECT_EQ(judged.accuracy.far_points, 0u);
 
-  report::add_ground_truth_metrics(judged, root / "metrics.json");
+  pipeline::write_metrics_json({{}, {}, judged}, root / "metrics.json");
   const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(root / "metrics.json"));
   for (const char* key :
        {"accuracy_mean", "accuracy_median", "accuracy_p90", "completeness", "precision", "recall",
@@ -239,9 +240,9 @@ TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
   EXPECT_DOUBLE_EQ(metrics["ground_truth"]["fscore"].get<double>(), judged.accuracy.fscore);
 
   // Two cameras cannot fix the frame.
-  sfm::Model two;
+  colmap::Model two;
   two.images = {*model.images.begin(), *std::next(model.images.begin())};
-  EXPECT_THROW(report::fit_to_ground_truth(two, *truth), std::runtime_error);
+  EXPECT_THROW(evaluation::fit_to_ground_truth(two, *truth), std::runtime_error);
 }
 
 }  // namespace

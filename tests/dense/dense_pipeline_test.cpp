@@ -1,4 +1,4 @@
-// The whole dense stage (mvs::run_dense) on templeSparseRing posed from its true cameras, and its
+// The whole dense stage (pipeline::run_dense) on templeSparseRing posed from its true cameras, and its
 // errors on bad input: no sparse model, colmap missing or failing.
 #include <gtest/gtest.h>
 
@@ -9,9 +9,11 @@
 #include <fstream>
 
 #include "cloud/ply.h"
-#include "mvs/dense.h"
-#include "sfm/colmap_model.h"
-#include "sfm/ground_truth.h"
+#include "mvs/dense_stereo.h"
+#include "pipeline/dense_stage.h"
+#include "pipeline/metrics_json.h"
+#include "colmap/model.h"
+#include "sfm/reference_poses.h"
 #include "sfm/masks.h"
 #include "util/process.h"
 
@@ -28,24 +30,24 @@ fs::path temp_dir(const std::string& name) {
 
 // <workspace>/sparse from Middlebury's true poses: one PINHOLE camera per view, no points.
 void write_true_model(const fs::path& par, const fs::path& workspace) {
-  sfm::Model model;
+  colmap::Model model;
   uint32_t id = 1;
   for (const sfm::ReferenceView& view : sfm::read_reference_views(par)) {
-    sfm::Camera camera;
+    colmap::Camera camera;
     camera.id = id;
     camera.width = 640;
     camera.height = 480;
     // Middlebury's pixel centres are integers, COLMAP's half-integers.
     camera.params = {view.k(0, 0), view.k(1, 1), view.k(0, 2) + 0.5, view.k(1, 2) + 0.5};
     model.cameras[id] = camera;
-    sfm::Image image;
+    colmap::Image image;
     image.id = image.camera_id = id;
     image.name = view.name;
     image.rotation = Eigen::Quaterniond(view.pose.rotation);
     image.translation = view.pose.translation;
     model.images[id++] = image;
   }
-  sfm::write_text_model(model, workspace / "sparse-text");
+  colmap::write_text_model(model, workspace / "sparse-text");
   fs::create_directories(workspace / "sparse");
   const auto run = util::run_process({"colmap", "model_converter", "--input_path",
                                       (workspace / "sparse-text").string(), "--output_path",
@@ -58,7 +60,7 @@ void write_true_model(const fs::path& par, const fs::path& workspace) {
 // the SfM stage makes them (sfm::object_mask), against the data set's black backdrop as the
 // empty-platter photo: grey-level threshold 50, so that the dark grey support behind the temple's
 // base is background, and no growing, so that the silhouette does not bleed.
-mvs::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
+pipeline::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
   const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
   write_true_model(data / "templeSR_par.txt", ws);
   if (masks) {
@@ -73,7 +75,7 @@ mvs::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
                               sfm::object_mask(image, black, mask_options)));
     }
   }
-  mvs::DenseOptions options;
+  pipeline::DenseOptions options;
   options.workspace = ws;
   options.image_dir = data;
   options.max_image_size = 240;
@@ -82,7 +84,7 @@ mvs::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
   options.fusion_min_pixels = 3;
   options.colmap_cuda = false;
   options.mesh = mesh;
-  return mvs::run_dense(options, nullptr);
+  return pipeline::run_dense(options, nullptr);
 }
 
 // Share of `cloud` inside the bounding box in the data set's README.txt.
@@ -112,7 +114,7 @@ double share_in_true_box(const cloud::PointCloud& cloud) {
 TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
   TEMPLE_REQUIREMENTS();
   const fs::path ws = temp_dir("temple");
-  const mvs::DenseResult result = run_temple(ws, true, false);
+  const pipeline::DenseResult result = run_temple(ws, true, false);
   ASSERT_TRUE(result.mesh && fs::exists(*result.mesh));
   EXPECT_EQ(result.engine, "cpu-patchmatch");
   EXPECT_EQ(result.mvs.views, 16u);
@@ -126,7 +128,7 @@ TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
   EXPECT_GE(share_in_true_box(cloud), 0.85);  // a bound against getting worse
   ASSERT_EQ(result.clean.steps.size(), 2u);
   EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
-  mvs::add_dense_metrics(result, ws / "metrics.json");
+  pipeline::write_metrics_json({{}, result, {}}, ws / "metrics.json");
   std::ifstream in(ws / "metrics.json");
   const nlohmann::json metrics = nlohmann::json::parse(in);
   EXPECT_EQ(metrics["dense"]["cleanup"][1]["points_after"], cloud.size());
@@ -139,7 +141,7 @@ TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
 TEST(DenseStage, TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
   TEMPLE_REQUIREMENTS();
   const fs::path ws = temp_dir("temple-box");
-  const mvs::DenseResult result = run_temple(ws, false, true);
+  const pipeline::DenseResult result = run_temple(ws, false, true);
   const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
   ASSERT_GT(cloud.size(), 2000u);
   EXPECT_GE(share_in_true_box(cloud), 0.99) << cloud.size() << " points";
@@ -163,15 +165,15 @@ TEST(DenseStage, ColmapWithCudaRunsItsOwnPatchMatchStereo) {
   fs::permissions(wrapper, fs::perms::owner_all);
   EXPECT_TRUE(mvs::colmap_has_cuda(wrapper.string()));
   EXPECT_FALSE(mvs::colmap_has_cuda("colmap")) << "Debian's COLMAP 3.8 is built without CUDA";
-  mvs::DenseOptions options;
+  pipeline::DenseOptions options;
   options.workspace = ws;
   options.image_dir = data;
   options.max_image_size = 240;
   options.colmap = wrapper.string();
   try {
-    mvs::run_dense(options, nullptr);
+    pipeline::run_dense(options, nullptr);
     FAIL() << "the failing patch_match_stereo was not reported";
-  } catch (const sfm::ColmapError& e) {
+  } catch (const colmap::ColmapError& e) {
     EXPECT_NE(std::string(e.what()).find("patch_match_stereo"), std::string::npos) << e.what();
   }
   std::ifstream in(calls);
@@ -188,18 +190,18 @@ TEST(DenseStage, ColmapWithCudaRunsItsOwnPatchMatchStereo) {
 
 TEST(DenseStage, BadInputsGiveClearErrors) {
   const fs::path ws = temp_dir("bad");
-  mvs::DenseOptions options;
+  pipeline::DenseOptions options;
   options.workspace = ws;
   options.image_dir = ws;
   try {
-    mvs::run_dense(options, nullptr);
+    pipeline::run_dense(options, nullptr);
     FAIL() << "no sparse model accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no sparse model"), std::string::npos) << e.what();
   }
   // A model, but colmap missing or failing.
-  sfm::Model model;
-  sfm::Camera camera;
+  colmap::Model model;
+  colmap::Camera camera;
   camera.id = 1;
   camera.width = camera.height = 10;
   camera.params = {10, 10, 5, 5};
@@ -209,16 +211,16 @@ TEST(DenseStage, BadInputsGiveClearErrors) {
     std::ofstream(ws / "sparse" / name, std::ios::binary).write("\0\0\0\0\0\0\0\0", 8);
   }
   options.colmap = "no-such-colmap-program";
-  EXPECT_THROW(mvs::run_dense(options, nullptr), sfm::ColmapError);
+  EXPECT_THROW(pipeline::run_dense(options, nullptr), colmap::ColmapError);
   options.colmap = "false";  // exits 1 at every stage
   try {
-    mvs::run_dense(options, nullptr);
+    pipeline::run_dense(options, nullptr);
     FAIL() << "a failing colmap accepted";
-  } catch (const sfm::ColmapError& e) {
+  } catch (const colmap::ColmapError& e) {
     EXPECT_NE(std::string(e.what()).find("image_undistorter"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(mvs::poisson_trim_for(1000), 0);
-  EXPECT_GT(mvs::poisson_trim_for(1000000), mvs::poisson_trim_for(1000));
+  EXPECT_EQ(pipeline::poisson_trim_for(1000), 0);
+  EXPECT_GT(pipeline::poisson_trim_for(1000000), pipeline::poisson_trim_for(1000));
   fs::remove_all(ws);
 }
 

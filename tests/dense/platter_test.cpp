@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "cloud/platter.h"
+#include "cloud/platter_removal.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "sfm/colmap_model.h"
+#include "colmap/model.h"
 #include "util/process.h"
 
 namespace dense_test {
@@ -92,21 +92,21 @@ bool write_workspace(const std::vector<mvs::View>& views, const Sphere& sphere, 
   fs::create_directories(root / "images");
   fs::create_directories(root / "stereo" / "depth_maps");
   fs::create_directories(root / "stereo" / "normal_maps");
-  sfm::Model model;
+  colmap::Model model;
   std::ofstream fusion(root / "stereo" / "fusion.cfg"), pm(root / "stereo" / "patch-match.cfg");
   for (size_t i = 0; i < views.size(); ++i) {
     const mvs::View& v = views[i];
     cv::Mat gray8;
     v.gray.convertTo(gray8, CV_8U, 255);
     cv::imwrite((root / "images" / v.name).string(), gray8);
-    sfm::Camera camera;
+    colmap::Camera camera;
     camera.id = uint32_t(i + 1);
-    camera.model = sfm::CameraModel::kPinhole;
+    camera.model = colmap::CameraModel::kPinhole;
     camera.width = uint64_t(v.width());
     camera.height = uint64_t(v.height());
     camera.params = {v.K(0, 0), v.K(1, 1), v.K(0, 2), v.K(1, 2)};
     model.cameras[camera.id] = camera;
-    sfm::Image image;
+    colmap::Image image;
     image.id = camera.id;
     image.camera_id = camera.id;
     image.name = v.name;
@@ -122,7 +122,7 @@ bool write_workspace(const std::vector<mvs::View>& views, const Sphere& sphere, 
       const float z = 1 - 2 * (k + 0.5f) / 400, r = std::sqrt(1 - z * z), a = 2.39996f * k;
       const Eigen::Vector3f n(r * std::cos(a), z, r * std::sin(a));
       const Eigen::Vector3f X = sphere.centre + sphere.radius * n;
-      sfm::Point3D point;
+      colmap::Point3D point;
       point.id = uint64_t(k + 1);
       point.xyz = X.cast<double>();
       for (size_t i = 0; i < views.size(); ++i) {
@@ -131,7 +131,7 @@ bool write_workspace(const std::vector<mvs::View>& views, const Sphere& sphere, 
             p.x() >= views[i].width() || p.y() >= views[i].height()) {
           continue;
         }
-        sfm::Image& image = model.images[uint32_t(i + 1)];
+        colmap::Image& image = model.images[uint32_t(i + 1)];
         image.observations.push_back({p.head<2>().cast<double>(), point.id});
         point.track.push_back({image.id, uint32_t(image.observations.size() - 1)});
       }
@@ -139,7 +139,7 @@ bool write_workspace(const std::vector<mvs::View>& views, const Sphere& sphere, 
     }
   }
   fs::create_directories(root / "sparse-text");
-  sfm::write_text_model(model, root / "sparse-text");
+  colmap::write_text_model(model, root / "sparse-text");
   fs::create_directories(root / "sparse");
   const auto result = util::run_process({"colmap", "model_converter", "--input_path",
                                          (root / "sparse-text").string(), "--output_path",

@@ -8,7 +8,7 @@ target_link_libraries(scan_fakes PUBLIC scanhost_capture PRIVATE opencv_core ope
 add_executable(scan_tests
   config_test.cpp shot_check_test.cpp scan_writer_test.cpp turntable_test.cpp scan_loop_test.cpp
   scan_command_test.cpp)
-target_link_libraries(scan_tests PRIVATE scan_fakes scanhost_scan_commands scanhost_scan
+target_link_libraries(scan_tests PRIVATE scan_fakes scanhost_app scanhost_scanfolder
   opencv_core opencv_imgcodecs GTest::gtest_main)
 # The continuous-mode scans spin the fake platter in real time, a 2 s turn each.
 scanner_gtest(scan_tests unit INTEGRATION ScanLoop.ContinuousMode* PROPERTIES TIMEOUT 120)
@@ -18,7 +18,7 @@ scanner_gtest(scan_tests unit INTEGRATION ScanLoop.ContinuousMode* PROPERTIES TI
 add_library(scan_sim_checks STATIC sim_scan_checks.cpp)
 target_link_libraries(scan_sim_checks PUBLIC scanhost_capture scanhost_sim_camera GTest::gtest)
 add_executable(scan_sim_tests sim_scan_test.cpp)
-target_link_libraries(scan_sim_tests PRIVATE scan_sim_checks scanhost_scan_commands GTest::gtest_main)
+target_link_libraries(scan_sim_tests PRIVATE scan_sim_checks scanhost_app GTest::gtest_main)
 if(SCANNER_HAVE_SIMAVR AND SCANNER_HAVE_FIRMWARE)
   target_compile_definitions(scan_sim_tests PRIVATE SCANNER_FIRMWARE_ELF="${FIRMWARE_ELF}")
   add_dependencies(scan_sim_tests firmware-avr)

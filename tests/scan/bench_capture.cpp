@@ -16,7 +16,7 @@
 #include <unistd.h>
 
 #include "capture/scan_loop.h"
-#include "capture/scan_writer.h"
+#include "scanfolder/scan_writer.h"
 #include "fake_turntable.h"
 #include "profile/machine_profile.h"
 #include "spdlog/spdlog.h"
@@ -76,10 +76,10 @@ double baseline_check(const std::vector<uint8_t>& encoded) {
 
 // The commit before this issue's work: image, folder and journal fsynced one after the other.
 void baseline_commit(const fs::path& dir, int index, const std::vector<uint8_t>& image) {
-  const std::string name = capture::ScanFolder::file_for(index, ".jpg");
-  capture::write_file_atomically(dir / name, std::string(image.begin(), image.end()));
+  const std::string name = scanfolder::ScanFolder::file_for(index, ".jpg");
+  scanfolder::write_file_atomically(dir / name, std::string(image.begin(), image.end()));
   const std::string line = "{\"index\": " + std::to_string(index) + ", \"sha256\": \"" +
-                           capture::sha256_hex(image.data(), image.size()) + "\"}\n";
+                           scanfolder::sha256_hex(image.data(), image.size()) + "\"}\n";
   std::FILE* journal = std::fopen((dir / "journal.jsonl").c_str(), "a");
   std::fputs(line.c_str(), journal);
   std::fflush(journal);
@@ -93,9 +93,9 @@ void host_steps(const std::vector<std::vector<uint8_t>>& samples, const fs::path
   const int rounds = 3;
   double check = 0, check_base = 0, commit = 0, commit_base = 0, overlapped = 0;
   double sink = 0;
-  capture::ScanManifest manifest;
+  scanfolder::ScanManifest manifest;
   manifest.images = rounds * static_cast<int>(samples.size());
-  capture::ScanFolder folder = capture::ScanFolder::create(dir / "new", manifest);
+  scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(dir / "new", manifest);
   fs::create_directories(dir / "base/images");
   int index = 0;
   for (int round = 0; round < rounds; ++round) {
@@ -109,10 +109,10 @@ void host_steps(const std::vector<std::vector<uint8_t>>& samples, const fs::path
       start = Clock::now();
       baseline_commit(dir / "base", index++, image);
       commit_base += seconds_since(start);
-      capture::ShotRecord record;
+      scanfolder::ShotRecord record;
       record.index = folder.next_index();
       start = Clock::now();
-      capture::StagedImage staged = folder.stage(image, ".jpg");
+      scanfolder::StagedImage staged = folder.stage(image, ".jpg");
       const auto checked = Clock::now();
       sink += capture::measure_shot(image).sharpness;
       const double check_time = seconds_since(checked);
@@ -152,9 +152,9 @@ int main(int argc, char** argv) {
   turntable.connect();
 
   const fs::path dir = fs::temp_directory_path() / ("bench-capture-" + std::to_string(::getpid()));
-  capture::ScanManifest manifest;
+  scanfolder::ScanManifest manifest;
   manifest.images = images;
-  capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest);
+  scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(dir, manifest);
   const capture::ScanSummary s = capture::run_capture(folder, turntable, camera, {});
   if (!s.complete) {
     fs::remove_all(dir);

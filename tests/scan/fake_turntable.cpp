@@ -8,7 +8,7 @@
 #include <thread>
 #include <utility>
 
-#include "capture/scan_writer.h"
+#include "scanfolder/scan_writer.h"
 #include "protocol/fixed.h"
 
 namespace fakes {
@@ -262,7 +262,7 @@ camera::Frame FakeCamera::capture() {
   const bool dark = !blurred && roll < (edge += faults_.dark_rate);
   frame.encoded = platter_image(angle, blurred ? 6 : 0, dark ? 0.05 : 1.0);
   if (!blurred && !dark && roll < edge + faults_.corrupt_rate) frame.encoded.resize(frame.encoded.size() / 2);
-  true_angles_[capture::sha256_hex(frame.encoded.data(), frame.encoded.size())] = angle;
+  true_angles_[scanfolder::sha256_hex(frame.encoded.data(), frame.encoded.size())] = angle;
   return frame;
 }
 

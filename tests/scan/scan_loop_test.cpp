@@ -6,7 +6,7 @@
 #include <set>
 
 #include "fake_turntable.h"
-#include "scan/scan_folder.h"
+#include "scanfolder/scan_input.h"
 #include "test_files.h"
 
 namespace {
@@ -26,8 +26,8 @@ capture::TurntableOptions fast() {
   return options;
 }
 
-capture::ScanManifest manifest(int images, const std::string& mode = "step") {
-  capture::ScanManifest m;
+scanfolder::ScanManifest manifest(int images, const std::string& mode = "step") {
+  scanfolder::ScanManifest m;
   m.images = images;
   m.mode = mode;
   m.camera = "fake camera";
@@ -35,10 +35,10 @@ capture::ScanManifest manifest(int images, const std::string& mode = "step") {
 }
 
 // Every kept image is distinct and was taken with the platter within `tolerance` of its angle.
-void expect_right_images(const capture::ScanFolder& folder, const fakes::FakeCamera& camera,
+void expect_right_images(const scanfolder::ScanFolder& folder, const fakes::FakeCamera& camera,
                          double tolerance) {
   std::set<std::string> distinct;
-  for (const capture::ShotRecord& shot : folder.shots()) {
+  for (const scanfolder::ShotRecord& shot : folder.shots()) {
     distinct.insert(shot.sha256);
     const auto truth = camera.true_angles().find(shot.sha256);
     ASSERT_NE(truth, camera.true_angles().end()) << shot.file << " did not come from the camera";
@@ -46,7 +46,7 @@ void expect_right_images(const capture::ScanFolder& folder, const fakes::FakeCam
     EXPECT_TRUE(fs::is_regular_file(folder.dir() / shot.file));
   }
   EXPECT_EQ(distinct.size(), folder.shots().size()) << "no image may be kept twice";
-  EXPECT_EQ(scan::read_scan_folder(folder.dir()).shots.size(), folder.shots().size());
+  EXPECT_EQ(scanfolder::read_scan_folder(folder.dir()).shots.size(), folder.shots().size());
 }
 
 TEST(ScanLoop, EightyShotsEachAtItsCommandedAngle) {
@@ -54,7 +54,7 @@ TEST(ScanLoop, EightyShotsEachAtItsCommandedAngle) {
   fakes::FakeCamera camera(board);
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
-  capture::ScanFolder folder = capture::ScanFolder::create(fresh_dir("eighty"), manifest(80));
+  scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(fresh_dir("eighty"), manifest(80));
   const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, {});
   EXPECT_TRUE(summary.complete);
   EXPECT_EQ(summary.taken, 80);
@@ -72,7 +72,7 @@ TEST(ScanLoop, FaultsEverywhereStillGiveEightyRightImages) {
   fakes::FakeCamera camera(board, {/*fail*/ 0.05, /*blur*/ 0.02, /*dark*/ 0.02, /*corrupt*/ 0.02});
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
-  capture::ScanFolder folder = capture::ScanFolder::create(fresh_dir("faults"), manifest(80));
+  scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(fresh_dir("faults"), manifest(80));
   capture::ScanOptions options;
   options.reshoots = 5;
   const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, options);
@@ -91,7 +91,7 @@ TEST(ScanLoop, InterruptThenResumeGivesTheUninterruptedFolder) {
     fakes::FakeCamera camera(board);
     capture::Turntable turntable(fakes::fake_link(board), fast());
     turntable.connect();
-    capture::ScanFolder folder = capture::ScanFolder::create(fresh_dir("whole"), manifest(24));
+    scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(fresh_dir("whole"), manifest(24));
     capture::run_capture(folder, turntable, camera, {});
     for (const auto& shot : folder.shots()) whole.push_back(shot.file + " " + shot.sha256);
   }
@@ -101,11 +101,11 @@ TEST(ScanLoop, InterruptThenResumeGivesTheUninterruptedFolder) {
     fakes::FakeCamera camera(board);
     capture::Turntable turntable(fakes::fake_link(board), fast());
     turntable.connect();
-    capture::ScanFolder folder = capture::ScanFolder::create(dir, manifest(24));
+    scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(dir, manifest(24));
     capture::ScanOptions options;
     bool stop = false;
     options.stop_requested = [&] { return stop; };
-    options.on_shot = [&](const capture::ScanFolder& f, double) { stop = f.next_index() == 10; };
+    options.on_shot = [&](const scanfolder::ScanFolder& f, double) { stop = f.next_index() == 10; };
     const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, options);
     EXPECT_TRUE(summary.interrupted);
     EXPECT_FALSE(summary.complete);
@@ -115,7 +115,7 @@ TEST(ScanLoop, InterruptThenResumeGivesTheUninterruptedFolder) {
   fakes::FakeCamera camera(board);
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
-  capture::ScanFolder folder = capture::ScanFolder::open_for_resume(dir);
+  scanfolder::ScanFolder folder = scanfolder::ScanFolder::open_for_resume(dir);
   EXPECT_EQ(folder.next_index(), 10);
   EXPECT_TRUE(capture::run_capture(folder, turntable, camera, {}).complete);
   std::vector<std::string> resumed;
@@ -123,7 +123,7 @@ TEST(ScanLoop, InterruptThenResumeGivesTheUninterruptedFolder) {
   EXPECT_EQ(resumed, whole) << "the same images at the same angles in the same files";
 
   const int moves = board.moves_executed();
-  capture::ScanFolder again = capture::ScanFolder::open_for_resume(dir);
+  scanfolder::ScanFolder again = scanfolder::ScanFolder::open_for_resume(dir);
   EXPECT_EQ(capture::run_capture(again, turntable, camera, {}).taken, 0);
   EXPECT_EQ(board.moves_executed(), moves) << "a complete folder changes nothing";
 }
@@ -135,7 +135,7 @@ TEST(ScanLoop, CameraThatNeverAnswersFailsTheShotAndStopsTheMotor) {
   fakes::FakeCamera camera(board, faults);
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
-  capture::ScanFolder folder = capture::ScanFolder::create(fresh_dir("silent"), manifest(8));
+  scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(fresh_dir("silent"), manifest(8));
   capture::ScanOptions options;
   options.reshoots = 2;
   try {
@@ -148,17 +148,17 @@ TEST(ScanLoop, CameraThatNeverAnswersFailsTheShotAndStopsTheMotor) {
   }
   EXPECT_EQ(camera.captures(), 3);
   EXPECT_EQ(folder.next_index(), 0);
-  EXPECT_EQ(capture::ScanFolder::open_for_resume(folder.dir()).next_index(), 0);
+  EXPECT_EQ(scanfolder::ScanFolder::open_for_resume(folder.dir()).next_index(), 0);
 }
 
 // A 12-shot continuous scan into fresh_dir(name) at 30 rpm (180°/s: one turn in 2 s).
-capture::ScanFolder continuous_scan(fakes::FakeTurntable& board, const std::string& name) {
+scanfolder::ScanFolder continuous_scan(fakes::FakeTurntable& board, const std::string& name) {
   board.pos_every_ms = 2;
   fakes::FakeCamera camera(board);
   capture::Turntable turntable(fakes::fake_link(board), fast());
   turntable.connect();
-  capture::ScanFolder folder =
-      capture::ScanFolder::create(fresh_dir(name), manifest(12, "continuous"));
+  scanfolder::ScanFolder folder =
+      scanfolder::ScanFolder::create(fresh_dir(name), manifest(12, "continuous"));
   capture::ScanOptions options;
   options.spin_rpm = 30;
   EXPECT_TRUE(capture::run_capture(folder, turntable, camera, options).complete);
@@ -167,9 +167,9 @@ capture::ScanFolder continuous_scan(fakes::FakeTurntable& board, const std::stri
 
 TEST(ScanLoop, ContinuousModeShootsAtEvenlySpacedPositionEvents) {
   fakes::FakeTurntable board;
-  const capture::ScanFolder folder = continuous_scan(board, "continuous");
+  const scanfolder::ScanFolder folder = continuous_scan(board, "continuous");
   ASSERT_EQ(folder.shots().size(), 12u);
-  for (const capture::ShotRecord& shot : folder.shots()) {
+  for (const scanfolder::ShotRecord& shot : folder.shots()) {
     ASSERT_TRUE(shot.reported_deg);
     EXPECT_NEAR(std::remainder(*shot.reported_deg - shot.commanded_deg, 360), 0, 1.0) << shot.file;
   }

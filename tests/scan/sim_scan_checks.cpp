@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "capture/scan_writer.h"
-#include "sim/ground_truth.h"
+#include "scanfolder/scan_writer.h"
+#include "sim/capture_truth.h"
 
 namespace simscan {
 namespace fs = std::filesystem;
@@ -25,7 +25,7 @@ std::vector<Shot> read_scan(const fs::path& dir) {
     shot.commanded_deg = record.at("commanded_deg").get<double>();
     shot.sha256 = record.at("sha256").get<std::string>();
     const std::string stem = fs::path(shot.file).stem().string();
-    shot.true_deg = sim::read_ground_truth(dir / "groundtruth/cameras" / (stem + ".json"))
+    shot.true_deg = scanfolder::read_capture_truth(dir / "groundtruth/cameras" / (stem + ".json"))
                         .at("platter_angle_deg")
                         .get<double>();
     shots.push_back(shot);
@@ -44,7 +44,7 @@ std::string file_sha256(const fs::path& path) {
   std::ostringstream bytes;
   bytes << in.rdbuf();
   const std::string data = bytes.str();
-  return capture::sha256_hex(data.data(), data.size());
+  return scanfolder::sha256_hex(data.data(), data.size());
 }
 
 }  // namespace

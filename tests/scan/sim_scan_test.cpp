@@ -20,9 +20,9 @@ app::ScanRequest small_sim_scan(const std::string& name, int images) {
   r.out = dir.string();
   r.images = images;
   r.sim = true;
-  r.sim_options.object = "vase";
-  r.sim_options.width = 160;
-  r.sim_options.height = 120;
+  r.sim_flags.objects = {"vase"};
+  r.sim_flags.options.camera.settings.width = 160;
+  r.sim_flags.options.camera.settings.height = 120;
   r.no_reconstruct = true;
   return r;
 }
@@ -36,9 +36,9 @@ long counted(const std::string& out, const std::string& key) {
 
 TEST(SimScan, EveryShotAtItsCommandedAngleWithGroundTruth) {
   app::ScanRequest r = small_sim_scan("scan_sim_shots", 6);
-  r.sim_options.speedup = 4;
-  r.sim_options.width = 320;
-  r.sim_options.height = 240;
+  r.sim_flags.options.speedup = 4;
+  r.sim_flags.options.camera.settings.width = 320;
+  r.sim_flags.options.camera.settings.height = 240;
   std::ostringstream out, err;
   ASSERT_EQ(app::run_scan(r, {}, out, err), 0) << err.str();
   EXPECT_NE(out.str().find("scan complete: 6/6 shots"), std::string::npos) << out.str();
@@ -60,17 +60,17 @@ TEST(SimScan, EightyShotsRideOutDamagedBytesUnplugResetAndCameraFailures) {
   app::ScanRequest r = small_sim_scan("scan_sim_faults", 80);
   r.home = true;
   r.camera_timeout_ms = 1500;
-  app::SimScanOptions& o = r.sim_options;
+  sim::SimOptions& o = r.sim_flags.options;
   o.speedup = 25;
   o.seed = 7;
-  o.drop = 0.005;
-  o.corrupt = 0.005;
+  o.serial.drop = 0.005;
+  o.serial.corrupt = 0.005;
   o.unplug_at_s = {45};  // simulated seconds: connecting takes at most 12.5 (below), homing 12
   o.unplug_for_s = 2;
   o.reset_after_steps = 3600;   // net motor steps: homing takes about 2400, then 30 a shot
-  o.camera_refuse_rate = 0.02;
-  o.camera_corrupt_rate = 0.02;
-  o.camera_timeout_rate = 0.01;
+  o.camera.server.faults.refuse_rate = 0.02;
+  o.camera.server.faults.corrupt_rate = 0.02;
+  o.camera.server.faults.timeout_rate = 0.01;
   app::ScanParts parts;
   parts.boot_timeout_ms = 500;  // wall time: a damaged `@boot` is given up on quickly
   std::ostringstream out, err;
@@ -104,8 +104,8 @@ TEST(SimScan, EightyShotsOnTheRealFirmwareBinary) {
   GTEST_SKIP() << "needs libsimavr and the AVR cross build (turntable.elf)";
 #else
   app::ScanRequest r = small_sim_scan("scan_sim_elf", 80);
-  r.sim_options.firmware_elf = SCANNER_FIRMWARE_ELF;
-  r.sim_options.speedup = 8;
+  r.sim_flags.options.firmware_elf = SCANNER_FIRMWARE_ELF;
+  r.sim_flags.options.speedup = 8;
   std::ostringstream out, err;
   ASSERT_EQ(app::run_scan(r, {}, out, err), 0) << err.str() << out.str();
   EXPECT_NE(out.str().find("scan complete: 80/80 shots"), std::string::npos) << out.str();

@@ -12,9 +12,9 @@
 
 #include "capture/scan_loop.h"
 #include "fake_turntable.h"
-#include "pty_bridge.h"
-#include "signals.h"
-#include "simulated_board.h"
+#include "simavr/pty_bridge.h"
+#include "simavr/signals.h"
+#include "simavr/simulated_board.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -62,7 +62,7 @@ class CoilCamera : public camera::Camera {
     camera::Frame frame;
     const double angle = firmware_.platter_deg();
     frame.encoded = fakes::platter_image(angle);
-    true_angles[capture::sha256_hex(frame.encoded.data(), frame.encoded.size())] = angle;
+    true_angles[scanfolder::sha256_hex(frame.encoded.data(), frame.encoded.size())] = angle;
     return frame;
   }
   std::map<std::string, double> true_angles;
@@ -84,13 +84,13 @@ TEST(SimavrScan, EightyShotsOnTheRealFirmwareEachAtItsAngle) {
     options.boot_timeout_ms = 2000;
     capture::Turntable turntable(capture::make_serial_link(link, 115200), options);
     EXPECT_NE(turntable.connect().find("proto=1"), std::string::npos);
-    capture::ScanManifest manifest;
+    scanfolder::ScanManifest manifest;
     manifest.images = 80;
-    capture::ScanFolder folder = capture::ScanFolder::create(std::string(dir_template) + "/scan", manifest);
+    scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(std::string(dir_template) + "/scan", manifest);
     const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, {});
     ASSERT_TRUE(summary.complete);
     ASSERT_EQ(folder.shots().size(), 80u);
-    for (const capture::ShotRecord& shot : folder.shots()) {
+    for (const scanfolder::ShotRecord& shot : folder.shots()) {
       ASSERT_TRUE(shot.reported_deg);
       EXPECT_NEAR(*shot.reported_deg, shot.commanded_deg, 0.05) << shot.file;
       EXPECT_NEAR(camera.true_angles.at(shot.sha256), shot.commanded_deg, 0.05) << shot.file;

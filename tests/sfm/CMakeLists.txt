@@ -1,8 +1,7 @@
 # Structure from motion: unit tests (fast) and COLMAP runs on the Middlebury rings (label e2e).
 add_executable(sfm_tests
   turntable_test.cpp masks_test.cpp colmap_test.cpp metrics_test.cpp)
-target_link_libraries(sfm_tests PRIVATE scanhost_sfm_commands GTest::gtest_main)
-target_compile_definitions(sfm_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+target_link_libraries(sfm_tests PRIVATE scanhost_pipeline GTest::gtest_main)
 # Three of them run COLMAP's model_converter or feature_extractor.
 scanner_gtest(sfm_tests unit
   INTEGRATION ColmapModel.BinaryReaderReadsWhatColmapWrites ColmapModel.TruncatedFileIsNamed
@@ -10,8 +9,7 @@ scanner_gtest(sfm_tests unit
   PROPERTIES TIMEOUT 120)
 
 add_executable(sfm_middlebury_tests middlebury_test.cpp)
-target_link_libraries(sfm_middlebury_tests PRIVATE scanhost_sfm_commands GTest::gtest_main)
-target_compile_definitions(sfm_middlebury_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
+target_link_libraries(sfm_middlebury_tests PRIVATE scanhost_pipeline GTest::gtest_main)
 scanner_gtest(sfm_middlebury_tests e2e UNIT Middlebury.PlainFolderWithoutOutIsRefused
   PROPERTIES TIMEOUT 300)
 
@@ -20,7 +18,7 @@ scanner_gtest(sfm_middlebury_tests e2e UNIT Middlebury.PlainFolderWithoutOutIsRe
 set(middlebury ${SCANNER_DATA_DIR}/middlebury)
 if(TARGET scanhost_sim_camera)
   add_executable(bench_sfm EXCLUDE_FROM_ALL bench_sfm.cpp sim_scan_writer.cpp)
-  target_link_libraries(bench_sfm PRIVATE scanhost_sfm_commands scanhost_sim_camera)
+  target_link_libraries(bench_sfm PRIVATE scanhost_pipeline scanhost_sim_camera)
   add_custom_target(bench-sfm
     COMMAND bench_sfm --sim 80
     COMMAND bench_sfm ${middlebury}/templeSparseRing ${middlebury}/templeSparseRing/templeSR_ang.txt
@@ -34,9 +32,8 @@ endif()
 # A scan rendered by the simulator's virtual camera; built when that library is in the tree.
 if(TARGET scanhost_sim_camera)
   add_executable(sfm_sim_tests sim_scan_test.cpp sim_scan_writer.cpp)
-  target_link_libraries(sfm_sim_tests PRIVATE scanhost_sfm_commands scanhost_sim_camera
+  target_link_libraries(sfm_sim_tests PRIVATE scanhost_pipeline scanhost_sim_camera
     GTest::gtest_main)
-  target_compile_definitions(sfm_sim_tests PRIVATE SCANNER_DATA_DIR="${SCANNER_DATA_DIR}")
   scanner_gtest(sfm_sim_tests e2e PROPERTIES TIMEOUT 600)
 else()
   add_test(NAME sfm_sim_scan_skipped COMMAND ${CMAKE_COMMAND} -E echo

@@ -19,10 +19,10 @@
 
 #include <unistd.h>
 
-#include "report/metrics.h"
-#include "scan/angle_list.h"
-#include "sfm/colmap_runner.h"
-#include "sfm/commands.h"
+#include "evaluation/sparse_metrics.h"
+#include "scanfolder/angle_list.h"
+#include "colmap/runner.h"
+#include "pipeline/reconstruction.h"
 #include "sfm/masks.h"
 #include "sim_scan_writer.h"
 
@@ -36,7 +36,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 // Plain COLMAP on the folder, with the sparse stage's object masks when `masked` (made before the
 // clock starts); the largest model's figures, or zeros when the mapper built none.
-report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, bool masked,
+evaluation::Metrics plain_colmap(const scanfolder::ScanInput& input, const fs::path& ws, bool masked,
                              double* seconds) {
   fs::remove_all(ws);
   fs::create_directories(ws / "mapper");
@@ -53,11 +53,11 @@ report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, b
                                       "2"};
   if (masked) {
     std::vector<std::string> names;
-    for (const scan::Shot& shot : input.shots) names.push_back(shot.name);
+    for (const scanfolder::Shot& shot : input.shots) names.push_back(shot.name);
     sfm::write_masks(input.image_dir, names, input.background, ws / "masks", sfm::MaskOptions{});
     extract.insert(extract.end(), {"--ImageReader.mask_path", (ws / "masks").string()});
   }
-  sfm::ColmapRunner colmap(ws / "logs", {});
+  colmap::ColmapRunner colmap(ws / "logs", {});
   const auto start = std::chrono::steady_clock::now();
   colmap.run("features", "feature_extractor", extract);
   colmap.run(
@@ -67,30 +67,30 @@ report::Metrics plain_colmap(const scan::ScanInput& input, const fs::path& ws, b
     colmap.run("mapping", "mapper",
                {"--database_path", db, "--image_path", images, "--output_path",
                 (ws / "mapper").string(), "--Mapper.num_threads", "2"});
-  } catch (const sfm::ColmapError&) {
+  } catch (const colmap::ColmapError&) {
     // A mapper that finds no initial pair is a result of the baseline: nothing registered.
   }
   *seconds = seconds_since(start);
   sfm::ReconstructResult result;
   for (const fs::directory_entry& entry : fs::directory_iterator(ws / "mapper")) {
-    if (!sfm::has_binary_model(entry.path())) continue;
-    sfm::Model model = sfm::read_binary_model(entry.path());
+    if (!colmap::has_binary_model(entry.path())) continue;
+    colmap::Model model = colmap::read_binary_model(entry.path());
     if (model.images.size() > result.model.images.size()) result.model = std::move(model);
   }
   result.stages = colmap.timings();
-  return report::compute_metrics(input, result);
+  return evaluation::compute_metrics(input, result);
 }
 
 // The sparse stage of `scanhost reconstruct`, timed from the outside.
-report::Metrics ours(sfm::ReconstructCommand command, double* seconds) {
+evaluation::Metrics ours(pipeline::ReconstructCommand command, double* seconds) {
   std::ostringstream progress;
   const auto start = std::chrono::steady_clock::now();
-  const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
+  const pipeline::SparseStage stage = pipeline::run_sparse_stage(command, progress);
   *seconds = seconds_since(start);
   return stage.metrics;
 }
 
-void print(const std::string& prefix, const report::Metrics& m, double seconds) {
+void print(const std::string& prefix, const evaluation::Metrics& m, double seconds) {
   std::cout << prefix << "_seconds=" << seconds << '\n'
             << prefix << "_registered=" << m.registered << '\n'
             << prefix << "_points=" << m.points << '\n'
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   const bool sim = std::string(argv[1]) == "--sim";
   const fs::path ws = fs::temp_directory_path() / ("bench-sfm-" + std::to_string(getpid()));
   try {
-    sfm::ReconstructCommand command;
+    pipeline::ReconstructCommand command;
     std::optional<fs::path> reference;
     std::string name;
     if (sim) {
@@ -130,38 +130,38 @@ int main(int argc, char** argv) {
     }
     command.out = ws / "ours";
     command.uncalibrated = true;
-    scan::ScanInput input = scan::open_input(command.input);
-    if (command.angles) scan::apply_angles(input, scan::read_angle_list(*command.angles));
+    scanfolder::ScanInput input = scanfolder::open_input(command.input);
+    if (command.angles) scanfolder::apply_angles(input, scanfolder::read_angle_list(*command.angles));
     std::cout << "set=" << name << "\nimages=" << input.shots.size() << '\n';
 
     double plain_s = 0, masked_s = 0, ours_s = 0;
-    const report::Metrics plain = plain_colmap(input, ws / "plain", false, &plain_s);
+    const evaluation::Metrics plain = plain_colmap(input, ws / "plain", false, &plain_s);
     print("colmap_exhaustive", plain, plain_s);
-    const report::Metrics masked = plain_colmap(input, ws / "plain-masked", true, &masked_s);
+    const evaluation::Metrics masked = plain_colmap(input, ws / "plain-masked", true, &masked_s);
     print("colmap_exhaustive_masked", masked, masked_s);
     try {
-      const report::Metrics turntable = ours(command, &ours_s);
+      const evaluation::Metrics turntable = ours(command, &ours_s);
       print("scanhost_incremental", turntable, ours_s);
       std::cout << "speedup_incremental=" << plain_s / ours_s << '\n'
                 << "speedup_incremental_vs_masked=" << masked_s / ours_s << '\n';
-    } catch (const sfm::ColmapError&) {
+    } catch (const colmap::ColmapError&) {
       // The mapper cannot start on this set (dinoSparseRing): nothing registered.
       std::cout << "scanhost_incremental_registered=0\n";
     }
 
     if (reference) {
-      sfm::CalibrateCommand calibrate;
+      pipeline::CalibrateCommand calibrate;
       calibrate.input = command.input;
       calibrate.angles = command.angles;
       calibrate.ground_truth = *reference;
       calibrate.calibration = ws / "calibration.json";
       std::ostringstream out, err;
-      if (sfm::run_calibrate(calibrate, out, err) != 0) throw std::runtime_error(err.str());
+      if (pipeline::run_calibrate(calibrate, out, err) != 0) throw std::runtime_error(err.str());
       command.uncalibrated = false;
       command.calibration = calibrate.calibration;
       command.out = ws / "calibrated";
       double calibrated_s = 0;
-      const report::Metrics calibrated = ours(command, &calibrated_s);
+      const evaluation::Metrics calibrated = ours(command, &calibrated_s);
       print("scanhost_calibrated", calibrated, calibrated_s);
       std::cout << "speedup_calibrated=" << plain_s / calibrated_s << '\n'
                 << "speedup_calibrated_vs_masked=" << masked_s / calibrated_s << '\n';

@@ -4,34 +4,34 @@
 
 #include <fstream>
 
-#include "sfm/colmap_model.h"
-#include "sfm/colmap_runner.h"
+#include "colmap/model.h"
+#include "colmap/runner.h"
 #include "test_support.h"
 #include "util/process.h"
 
 namespace {
 
-sfm::Model small_model() {
-  sfm::Model model;
-  sfm::Camera camera;
+colmap::Model small_model() {
+  colmap::Model model;
+  colmap::Camera camera;
   camera.id = 3;
-  camera.model = sfm::CameraModel::kSimpleRadial;
+  camera.model = colmap::CameraModel::kSimpleRadial;
   camera.width = 640;
   camera.height = 480;
   camera.params = {800.5, 321.25, 239.75, -0.0625};
   model.cameras[camera.id] = camera;
   for (uint32_t id : {1u, 2u}) {
-    sfm::Image image;
+    colmap::Image image;
     image.id = id;
     image.camera_id = camera.id;
     image.name = "images/000" + std::to_string(id) + ".jpg";
     image.rotation =
         Eigen::Quaterniond(Eigen::AngleAxisd(0.25 * id, Eigen::Vector3d(0, 1, 0.2).normalized()));
     image.translation = Eigen::Vector3d(0.5 * id, -0.25, 4.0);
-    image.observations = {{{100.5, 200.25}, 7}, {{300.0, 50.0}, sfm::Observation::kNoPoint}};
+    image.observations = {{{100.5, 200.25}, 7}, {{300.0, 50.0}, colmap::Observation::kNoPoint}};
     model.images[id] = image;
   }
-  sfm::Point3D point;
+  colmap::Point3D point;
   point.id = 7;
   point.xyz = Eigen::Vector3d(0.125, -0.5, 0.75);
   point.rgb[0] = 10;
@@ -46,24 +46,24 @@ sfm::Model small_model() {
 TEST(ColmapModel, BinaryReaderReadsWhatColmapWrites) {
   SFM_REQUIRE_COLMAP();
   sfm_test::TempDir dir("sfm-model");
-  const sfm::Model written = small_model();
-  sfm::write_text_model(written, dir.path() / "text");
+  const colmap::Model written = small_model();
+  colmap::write_text_model(written, dir.path() / "text");
   std::filesystem::create_directories(dir.path() / "bin");
   const auto converted = util::run_process({"colmap", "model_converter", "--input_path",
                                             (dir.path() / "text").string(), "--output_path",
                                             (dir.path() / "bin").string(), "--output_type", "BIN"});
   ASSERT_TRUE(converted && converted->exit_code == 0) << (converted ? converted->output : "");
-  ASSERT_TRUE(sfm::has_binary_model(dir.path() / "bin"));
+  ASSERT_TRUE(colmap::has_binary_model(dir.path() / "bin"));
 
-  const sfm::Model read = sfm::read_binary_model(dir.path() / "bin");
+  const colmap::Model read = colmap::read_binary_model(dir.path() / "bin");
   ASSERT_EQ(read.cameras.size(), 1u);
-  const sfm::Camera& camera = read.cameras.at(3);
-  EXPECT_EQ(camera.model, sfm::CameraModel::kSimpleRadial);
+  const colmap::Camera& camera = read.cameras.at(3);
+  EXPECT_EQ(camera.model, colmap::CameraModel::kSimpleRadial);
   EXPECT_EQ(camera.width, 640u);
   EXPECT_EQ(camera.params, written.cameras.at(3).params);
   ASSERT_EQ(read.images.size(), 2u);
   for (const auto& [id, image] : written.images) {
-    const sfm::Image& got = read.images.at(id);
+    const colmap::Image& got = read.images.at(id);
     EXPECT_EQ(got.name, image.name);
     EXPECT_EQ(got.camera_id, 3u);
     EXPECT_LT(got.rotation.angularDistance(image.rotation), 1e-12);
@@ -71,10 +71,10 @@ TEST(ColmapModel, BinaryReaderReadsWhatColmapWrites) {
     ASSERT_EQ(got.observations.size(), 2u);
     EXPECT_EQ(got.observations[0].xy, image.observations[0].xy);
     EXPECT_EQ(got.observations[0].point3d_id, 7u);
-    EXPECT_EQ(got.observations[1].point3d_id, sfm::Observation::kNoPoint);
+    EXPECT_EQ(got.observations[1].point3d_id, colmap::Observation::kNoPoint);
   }
   ASSERT_EQ(read.points.size(), 1u);
-  const sfm::Point3D& point = read.points.at(7);
+  const colmap::Point3D& point = read.points.at(7);
   EXPECT_EQ(point.xyz, written.points.at(7).xyz);
   EXPECT_EQ(point.rgb[1], 200);
   EXPECT_EQ(point.error, 0.375);
@@ -85,14 +85,14 @@ TEST(ColmapModel, BinaryReaderReadsWhatColmapWrites) {
 TEST(ColmapModel, TruncatedFileIsNamed) {
   SFM_REQUIRE_COLMAP();
   sfm_test::TempDir dir("sfm-model-truncated");
-  sfm::write_text_model(small_model(), dir.path());
+  colmap::write_text_model(small_model(), dir.path());
   ASSERT_EQ(util::run_process({"colmap", "model_converter", "--input_path", dir.path().string(),
                                "--output_path", dir.path().string(), "--output_type", "BIN"})
                 ->exit_code,
             0);
   std::filesystem::resize_file(dir.path() / "images.bin", 40);
   try {
-    sfm::read_binary_model(dir.path());
+    colmap::read_binary_model(dir.path());
     FAIL() << "a truncated images.bin was read";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("images.bin"), std::string::npos) << e.what();
@@ -100,7 +100,7 @@ TEST(ColmapModel, TruncatedFileIsNamed) {
 }
 
 TEST(ColmapModel, ProjectsThroughTheCamera) {
-  const sfm::Camera camera = small_model().cameras.at(3);
+  const colmap::Camera camera = small_model().cameras.at(3);
   const Eigen::Vector2d centre = camera.project({0, 0, 2});
   EXPECT_EQ(centre, Eigen::Vector2d(321.25, 239.75));
   const Eigen::Vector2d off = camera.project({0.5, 0, 1});  // r^2 = 0.25: scale 1 - 0.015625
@@ -110,9 +110,9 @@ TEST(ColmapModel, ProjectsThroughTheCamera) {
 TEST(ColmapRunner, MissingColmapNamesThePackage) {
   sfm_test::TempDir dir("sfm-runner-missing");
   try {
-    sfm::ColmapRunner runner(dir.path(), {}, "colmap-that-is-not-installed");
+    colmap::ColmapRunner runner(dir.path(), {}, "colmap-that-is-not-installed");
     FAIL() << "a missing program was accepted";
-  } catch (const sfm::ColmapError& e) {
+  } catch (const colmap::ColmapError& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("not found"), std::string::npos) << message;
     EXPECT_NE(message.find("apt-get install colmap"), std::string::npos) << message;
@@ -123,14 +123,14 @@ TEST(ColmapRunner, FailedStageNamesItselfAndQuotesTheLog) {
   SFM_REQUIRE_COLMAP();
   sfm_test::TempDir dir("sfm-runner-failure");
   std::vector<std::string> progress;
-  sfm::ColmapRunner runner(dir.path() / "logs",
+  colmap::ColmapRunner runner(dir.path() / "logs",
                            [&progress](const std::string& line) { progress.push_back(line); });
   try {
     runner.run("features", "feature_extractor",
                {"--database_path", (dir.path() / "db.db").string(), "--image_path",
                 (dir.path() / "no-such-folder").string()});
     FAIL() << "a failing stage was not reported";
-  } catch (const sfm::ColmapError& e) {
+  } catch (const colmap::ColmapError& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("'features'"), std::string::npos) << message;
     EXPECT_NE(message.find("feature_extractor"), std::string::npos) << message;
@@ -144,9 +144,9 @@ TEST(ColmapRunner, FailedStageNamesItselfAndQuotesTheLog) {
 }
 
 TEST(ColmapRunner, LastLines) {
-  EXPECT_EQ(sfm::last_lines("a\nb\nc\n", 2), "b\nc\n");
-  EXPECT_EQ(sfm::last_lines("a\nb", 5), "a\nb");
-  EXPECT_EQ(sfm::last_lines("", 3), "");
+  EXPECT_EQ(colmap::last_lines("a\nb\nc\n", 2), "b\nc\n");
+  EXPECT_EQ(colmap::last_lines("a\nb", 5), "a\nb");
+  EXPECT_EQ(colmap::last_lines("", 3), "");
 }
 
 }  // namespace

@@ -7,7 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "report/metrics.h"
+#include "evaluation/sparse_metrics.h"
+#include "pipeline/metrics_json.h"
 #include "test_support.h"
 
 namespace {
@@ -15,22 +16,22 @@ namespace {
 constexpr int kShots = 8;
 
 struct Synthetic {
-  scan::ScanInput input;
+  scanfolder::ScanInput input;
   sfm::ReconstructResult result;
   std::vector<sfm::ReferenceView> reference;
 };
 
 Synthetic synthetic() {
   Synthetic s;
-  sfm::Camera camera;
+  colmap::Camera camera;
   camera.id = 1;
-  camera.model = sfm::CameraModel::kPinhole;
+  camera.model = colmap::CameraModel::kPinhole;
   camera.width = 640;
   camera.height = 480;
   camera.params = {500, 500, 320, 240};
   s.result.model.cameras[1] = camera;
   for (int i = 0; i < kShots; ++i) {
-    scan::Shot shot;
+    scanfolder::Shot shot;
     shot.index = i;
     shot.name = "images/" + std::to_string(i) + ".jpg";
     shot.commanded_deg = 45.0 * i;
@@ -43,7 +44,7 @@ Synthetic synthetic() {
     r.row(0) = x;
     r.row(1) = z.cross(x);
     r.row(2) = z;
-    sfm::Image image;
+    colmap::Image image;
     image.id = static_cast<uint32_t>(i + 1);
     image.camera_id = 1;
     image.name = shot.name;
@@ -52,11 +53,11 @@ Synthetic synthetic() {
     s.result.model.images[image.id] = image;
     // The reference is the same ring at twice the size, shifted: a similarity away.
     s.reference.push_back({std::to_string(i) + ".jpg", Eigen::Matrix3d::Identity(),
-                           sfm::Pose::from_center(r, 2 * c + Eigen::Vector3d(1, 2, 3))});
+                           geometry::Pose::from_center(r, 2 * c + Eigen::Vector3d(1, 2, 3))});
   }
   const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {0.2, 0.1, 0.3}, {-0.1, 0.2, -0.2}};
   for (size_t p = 0; p < points.size(); ++p) {
-    sfm::Point3D point;
+    colmap::Point3D point;
     point.id = p + 1;
     point.xyz = points[p];
     for (auto& [id, image] : s.result.model.images) {
@@ -76,7 +77,7 @@ Synthetic synthetic() {
 
 TEST(Metrics, FiguresOfAKnownReconstruction) {
   const Synthetic s = synthetic();
-  const report::Metrics m = report::compute_metrics(s.input, s.result, &s.reference);
+  const evaluation::Metrics m = evaluation::compute_metrics(s.input, s.result, &s.reference);
   EXPECT_EQ(m.images, kShots);
   EXPECT_EQ(m.registered, kShots - 1);
   EXPECT_DOUBLE_EQ(m.registered_ratio, 7.0 / 8);
@@ -102,9 +103,9 @@ TEST(Metrics, FiguresOfAKnownReconstruction) {
 
 TEST(Metrics, JsonFileCarriesEveryFigure) {
   const Synthetic s = synthetic();
-  const report::Metrics m = report::compute_metrics(s.input, s.result, &s.reference);
+  const evaluation::Metrics m = evaluation::compute_metrics(s.input, s.result, &s.reference);
   sfm_test::TempDir dir("sfm-metrics");
-  report::write_metrics_json(m, dir.path() / "metrics.json");
+  pipeline::write_metrics_json({m, {}, {}}, dir.path() / "metrics.json");
   std::ifstream in(dir.path() / "metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j.at("mode"), "incremental");
@@ -131,7 +132,7 @@ TEST(Metrics, JsonFileCarriesEveryFigure) {
   EXPECT_TRUE(j.at("shots")[2].at("angle_error_deg").is_number());
 
   std::ostringstream table;
-  report::print_table(m, table);
+  evaluation::print_table(m, table);
   EXPECT_NE(table.str().find("registered images                 7/8"), std::string::npos)
       << table.str();
   EXPECT_NE(table.str().find("images/5.jpg"), std::string::npos);
@@ -140,9 +141,9 @@ TEST(Metrics, JsonFileCarriesEveryFigure) {
 // When the poses were put on the mapper's ring, the ring and the angle errors are the mapper's.
 TEST(Metrics, RingPosedModelIsMeasuredOnTheMappersPoses) {
   Synthetic s = synthetic();
-  sfm::Model mapper = s.result.model;
+  colmap::Model mapper = s.result.model;
   mapper.images.erase(7);                    // shot 6: posed from its angle only
-  sfm::Image& turned = mapper.images.at(4);  // shot 3, seen 2° further on than commanded
+  colmap::Image& turned = mapper.images.at(4);  // shot 3, seen 2° further on than commanded
   const Eigen::Matrix3d turn =
       Eigen::AngleAxisd(2 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d center = turn * turned.center();
@@ -151,7 +152,7 @@ TEST(Metrics, RingPosedModelIsMeasuredOnTheMappersPoses) {
   s.result.mapper_model = mapper;
   s.result.mode = "incremental+ring";
 
-  const report::Metrics m = report::compute_metrics(s.input, s.result, &s.reference);
+  const evaluation::Metrics m = evaluation::compute_metrics(s.input, s.result, &s.reference);
   EXPECT_EQ(m.registered, kShots - 1);
   ASSERT_TRUE(m.mapper_registered.has_value());
   EXPECT_EQ(*m.mapper_registered, kShots - 2);
@@ -164,10 +165,10 @@ TEST(Metrics, RingPosedModelIsMeasuredOnTheMappersPoses) {
   EXPECT_LT(m.reference->max_rotation_error_deg, 1e-6);
 
   std::ostringstream table;
-  report::print_table(m, table);
+  evaluation::print_table(m, table);
   EXPECT_NE(table.str().find("registered by the mapper          6/8"), std::string::npos)
       << table.str();
-  EXPECT_EQ(report::to_json(m).at("mapper_registered_images"), kShots - 2);
+  EXPECT_EQ(evaluation::to_json(m).at("mapper_registered_images"), kShots - 2);
 }
 
 }  // namespace

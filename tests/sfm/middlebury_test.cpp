@@ -5,7 +5,8 @@
 
 #include <sstream>
 
-#include "sfm/commands.h"
+#include "pipeline/reconstruction.h"
+#include "pipeline/workspace.h"
 #include "test_support.h"
 
 namespace {
@@ -21,8 +22,8 @@ Set middlebury_set(const std::string& name, const std::string& prefix) {
   return {dir, dir / (prefix + "_ang.txt"), dir / (prefix + "_par.txt")};
 }
 
-sfm::ReconstructCommand command_for(const Set& set, const fs::path& out) {
-  sfm::ReconstructCommand command;
+pipeline::ReconstructCommand command_for(const Set& set, const fs::path& out) {
+  pipeline::ReconstructCommand command;
   command.input = set.images;
   command.out = out;
   command.angles = set.angles;
@@ -32,7 +33,7 @@ sfm::ReconstructCommand command_for(const Set& set, const fs::path& out) {
 }
 
 // The bounds: camera positions within 1 % of the ring radius, rotations within 0.5°.
-void expect_close_to_reference(const report::Metrics& m) {
+void expect_close_to_reference(const evaluation::Metrics& m) {
   ASSERT_TRUE(m.reference.has_value());
   EXPECT_EQ(m.reference->compared, m.registered);
   EXPECT_LE(m.reference->max_position_error_ratio, 0.01);
@@ -40,9 +41,9 @@ void expect_close_to_reference(const report::Metrics& m) {
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
 }
 
-std::string table(const report::Metrics& m) {
+std::string table(const evaluation::Metrics& m) {
   std::ostringstream text;
-  report::print_table(m, text);
+  evaluation::print_table(m, text);
   return text.str();
 }
 
@@ -57,33 +58,33 @@ TEST(Middlebury, TempleUncalibratedThenCalibratedFromItsOwnRun) {
   sfm_test::TempDir dir("sfm-temple");
   std::ostringstream progress;
 
-  sfm::ReconstructCommand uncalibrated = command_for(temple, dir.path() / "uncalibrated");
+  pipeline::ReconstructCommand uncalibrated = command_for(temple, dir.path() / "uncalibrated");
   uncalibrated.uncalibrated = true;
-  const sfm::SparseStage first = sfm::run_sparse_stage(uncalibrated, progress);
+  const pipeline::SparseStage first = pipeline::run_sparse_stage(uncalibrated, progress);
   EXPECT_EQ(first.metrics.mode, "incremental+ring") << progress.str();
   ASSERT_TRUE(first.metrics.mapper_registered.has_value());
   EXPECT_GE(*first.metrics.mapper_registered, 14) << table(first.metrics);
   EXPECT_EQ(first.metrics.registered, 16) << table(first.metrics);
   expect_close_to_reference(first.metrics);
-  EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/metrics.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated" / pipeline::kWorkspaceMarker));
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "uncalibrated/masks/templeSR0001.png.png"));
   EXPECT_NE(progress.str().find("mapping: done"), std::string::npos) << progress.str();
 
-  sfm::CalibrateCommand calibrate;
+  pipeline::CalibrateCommand calibrate;
   calibrate.input = temple.images;
   calibrate.out = dir.path() / "uncalibrated";
   calibrate.angles = temple.angles;
   calibrate.calibration = dir.path() / "turntable-calibration.json";
   std::ostringstream out, err;
-  ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
+  ASSERT_EQ(pipeline::run_calibrate(calibrate, out, err), 0) << err.str();
   EXPECT_NE(out.str().find("ring radius"), std::string::npos) << out.str();
   // Fitted from the mapper's own poses (incremental/): the ring-posed sparse/ would fit exactly.
   const sfm::TurntableCalibration fitted = sfm::load_calibration(*calibrate.calibration);
   EXPECT_GT(fitted.ring_rms_residual, 1e-4 * fitted.radius) << out.str();
 
-  sfm::ReconstructCommand calibrated = command_for(temple, dir.path() / "calibrated");
+  pipeline::ReconstructCommand calibrated = command_for(temple, dir.path() / "calibrated");
   calibrated.calibration = *calibrate.calibration;
-  const sfm::SparseStage second = sfm::run_sparse_stage(calibrated, progress);
+  const pipeline::SparseStage second = pipeline::run_sparse_stage(calibrated, progress);
   EXPECT_EQ(second.metrics.mode, "calibrated");
   EXPECT_EQ(second.metrics.registered, 16) << table(second.metrics);
   expect_close_to_reference(second.metrics);
@@ -96,22 +97,22 @@ TEST(Middlebury, DinoCalibratedFromItsReferencePoses) {
   SFM_REQUIRE_DATA(dino.images);
   sfm_test::TempDir dir("sfm-dino");
   const fs::path profile = dir.path() / "machine.toml";
-  fs::copy_file(sfm::default_profile(), profile);
+  fs::copy_file(pipeline::default_profile(), profile);
 
-  sfm::CalibrateCommand calibrate;
+  pipeline::CalibrateCommand calibrate;
   calibrate.input = dino.images;
   calibrate.angles = dino.angles;
   calibrate.ground_truth = dino.reference;
   calibrate.profile = profile;
   std::ostringstream out, err;
-  ASSERT_EQ(sfm::run_calibrate(calibrate, out, err), 0) << err.str();
+  ASSERT_EQ(pipeline::run_calibrate(calibrate, out, err), 0) << err.str();
   const fs::path stored = dir.path() / "machine.calibration.json";
   EXPECT_TRUE(fs::is_regular_file(stored)) << out.str();
 
-  sfm::ReconstructCommand command = command_for(dino, dir.path() / "reconstruction");
+  pipeline::ReconstructCommand command = command_for(dino, dir.path() / "reconstruction");
   command.profile = profile;
   std::ostringstream progress;
-  const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
+  const pipeline::SparseStage stage = pipeline::run_sparse_stage(command, progress);
   EXPECT_NE(progress.str().find("using turntable calibration " + stored.string()),
             std::string::npos)
       << progress.str();
@@ -124,13 +125,13 @@ TEST(Middlebury, DinoCalibratedFromItsReferencePoses) {
 TEST(Middlebury, PlainFolderWithoutOutIsRefused) {
   const Set temple = middlebury_set("templeSparseRing", "templeSR");
   SFM_REQUIRE_DATA(temple.images);
-  sfm::ReconstructCommand command;
+  pipeline::ReconstructCommand command;
   command.input = temple.images;
   std::ostringstream out, err;
-  EXPECT_EQ(sfm::run_reconstruct(command, out, err), 1);
+  EXPECT_EQ(pipeline::run_reconstruct(command, out, err), 1);
   EXPECT_NE(err.str().find("give --out"), std::string::npos) << err.str();
   command.out = temple.images / "reconstruction";
-  EXPECT_EQ(sfm::run_reconstruct(command, out, err), 1);
+  EXPECT_EQ(pipeline::run_reconstruct(command, out, err), 1);
   EXPECT_NE(err.str().find("inside the image folder"), std::string::npos) << err.str();
 }
 

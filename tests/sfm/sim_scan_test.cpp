@@ -12,7 +12,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "sfm/commands.h"
+#include "pipeline/reconstruction.h"
+#include "pipeline/workspace.h"
 #include "sim/scene.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
@@ -34,15 +35,15 @@ TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
   options.bunny_ply = bunny;
   const sfm_test::SimScan scan = sfm_test::write_sim_scan(dir.path(), options);
 
-  sfm::ReconstructCommand command;
+  pipeline::ReconstructCommand command;
   command.input = dir.path();
   command.uncalibrated = true;
   command.ground_truth = dir.path() / "truth_par.txt";
   std::ostringstream progress;
-  const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
-  const report::Metrics& m = stage.metrics;
+  const pipeline::SparseStage stage = pipeline::run_sparse_stage(command, progress);
+  const evaluation::Metrics& m = stage.metrics;
   std::ostringstream table;
-  report::print_table(m, table);
+  evaluation::print_table(m, table);
   EXPECT_EQ(m.mode, "incremental+ring") << progress.str();
   EXPECT_EQ(m.mapper_registered, kShots) << table.str();
   EXPECT_EQ(m.registered, kShots) << table.str();
@@ -57,7 +58,7 @@ TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
   EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.2) << table.str();
   EXPECT_LE(m.reference->max_rotation_error_deg, 0.3) << table.str();
   std::cout << table.str();
-  EXPECT_TRUE(fs::is_regular_file(dir.path() / "reconstruction/metrics.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "reconstruction" / pipeline::kWorkspaceMarker));
 
   for (int i = 0; i < kShots; i += 20) {
     char name[48];
@@ -88,12 +89,12 @@ TEST(SimScan, ARejectedFirstPairLetsColmapChooseItsOwn) {
          "exec colmap \"$@\"\n";
   fs::permissions(colmap, fs::perms::owner_all);
 
-  sfm::ReconstructCommand command;
+  pipeline::ReconstructCommand command;
   command.input = dir.path() / "scan";
   command.uncalibrated = true;
   command.colmap = colmap.string();
   std::ostringstream progress;
-  const sfm::SparseStage stage = sfm::run_sparse_stage(command, progress);
+  const pipeline::SparseStage stage = pipeline::run_sparse_stage(command, progress);
   // Registered by the mapper itself, not only posed on its ring.
   EXPECT_EQ(stage.metrics.mapper_registered.value_or(stage.metrics.registered), kFewShots)
       << progress.str();

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "sim/ground_truth.h"
+#include "sim/capture_truth.h"
 #include "sim/render.h"
 #include "sim/scene.h"
 

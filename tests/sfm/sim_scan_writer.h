@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "scan/scan_folder.h"
-#include "sfm/pose.h"
+#include "scanfolder/scan_input.h"
+#include "geometry/pose.h"
 #include "sim/scene.h"
 
 namespace sfm_test {
@@ -18,8 +18,8 @@ namespace sfm_test {
 struct SimScan {
   std::vector<cv::Mat> labels;     // sim::Part per pixel, per shot
   std::vector<double> angles_deg;  // the platter's true (= commanded) angle per shot
-  std::vector<sfm::Pose> poses;    // platter frame to camera, per shot
-  scan::CameraIntrinsics camera;
+  std::vector<geometry::Pose> poses;    // platter frame to camera, per shot
+  scanfolder::CameraIntrinsics camera;
 };
 
 struct SimScanOptions {

@@ -33,7 +33,7 @@ inline std::filesystem::path middlebury(const std::string& set) {
 
 // The Stanford bunny, the simulator's ground-truth object.
 inline std::filesystem::path bunny_mesh() {
-  return std::filesystem::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+  return std::filesystem::path(SCANNER_PROJECT_DATA_DIR) / "meshes" / "bunny.ply";
 }
 
 inline bool have_colmap() {

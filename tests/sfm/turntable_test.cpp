@@ -7,13 +7,13 @@
 #include <set>
 #include <sstream>
 
-#include "scan/angle_list.h"
-#include "scan/scan_folder.h"
-#include "sfm/alignment.h"
-#include "sfm/commands.h"
+#include "scanfolder/angle_list.h"
+#include "scanfolder/scan_input.h"
+#include "geometry/alignment.h"
+#include "pipeline/reconstruction.h"
 #include "sfm/pairs.h"
-#include "sfm/pipeline.h"
-#include "sfm/ring_fit.h"
+#include "sfm/sparse_reconstruction.h"
+#include "geometry/ring_fit.h"
 #include "sfm/turntable_calibration.h"
 #include "test_support.h"
 
@@ -43,7 +43,7 @@ TEST(TurntablePairs, FollowRingOrderNotCaptureOrder) {
 
 TEST(TurntablePairs, InitialPairIsWellApartAndNotDegenerate) {
   const std::vector<double> angles = {0, 10, 30, 50};
-  std::map<IndexPair, sfm::VerifiedPair> verified;
+  std::map<IndexPair, colmap::VerifiedPair> verified;
   verified[{0, 1}] = {900, 2};  // too close in angle
   verified[{0, 2}] = {400, 2};
   verified[{1, 3}] = {500, 4};  // planar: no depth
@@ -62,7 +62,7 @@ TEST(TurntablePairs, WidestGapRoundTheTurn) {
 }
 
 TEST(AngleList, ReadsBothFormsAndRejectsBadLines) {
-  const auto entries = scan::parse_angle_list(
+  const auto entries = scanfolder::parse_angle_list(
       "# name angle\na.jpg 12.5\nb.jpg,30\n-14.5 22.5 c.png\n10 90 d.png\n", "list");
   ASSERT_EQ(entries.size(), 4u);
   EXPECT_EQ(entries[0].name, "a.jpg");
@@ -72,9 +72,9 @@ TEST(AngleList, ReadsBothFormsAndRejectsBadLines) {
   EXPECT_FALSE(entries[2].upside_down);
   EXPECT_DOUBLE_EQ(entries[3].angle_deg, 270);  // positive latitude: lon + 180, upside down
   EXPECT_TRUE(entries[3].upside_down);
-  EXPECT_THROW(scan::parse_angle_list("a.jpg twelve\n", "list"), std::runtime_error);
-  EXPECT_THROW(scan::parse_angle_list("a.jpg 1\na.jpg 2\n", "list"), std::runtime_error);
-  EXPECT_THROW(scan::parse_angle_list("# nothing\n", "list"), std::runtime_error);
+  EXPECT_THROW(scanfolder::parse_angle_list("a.jpg twelve\n", "list"), std::runtime_error);
+  EXPECT_THROW(scanfolder::parse_angle_list("a.jpg 1\na.jpg 2\n", "list"), std::runtime_error);
+  EXPECT_THROW(scanfolder::parse_angle_list("# nothing\n", "list"), std::runtime_error);
 }
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
@@ -95,7 +95,7 @@ TEST(ScanFolder, ReadsManifestJournalAndBackground) {
   write_file(root / "images/0000.jpg", "x");
   write_file(root / "images/0001.jpg", "x");
   write_file(root / "background.jpg", "x");
-  const scan::ScanInput input = scan::open_input(root);
+  const scanfolder::ScanInput input = scanfolder::open_input(root);
   EXPECT_TRUE(input.is_scan_folder);
   ASSERT_EQ(input.shots.size(), 2u);
   EXPECT_EQ(input.shots[1].name, "images/0001.jpg");
@@ -107,10 +107,10 @@ TEST(ScanFolder, ReadsManifestJournalAndBackground) {
   EXPECT_EQ(input.background, root / "background.jpg");
 
   write_file(root / "journal.jsonl", "{\"index\": 0, \"file\": \"../elsewhere.jpg\"}\n");
-  EXPECT_THROW(scan::open_input(root), std::runtime_error);
-  write_file(root / "journal.jsonl", "{\"index\": 0, \"file\": \"images/0009.jpg\"}\n");
+  EXPECT_THROW(scanfolder::open_input(root), std::runtime_error);
+  write_file(root / "journal.jsonl", "{\"index\": 0, \"file\": \"images/0009.jpg\", \"commanded_deg\": 0}\n");
   try {
-    scan::open_input(root);
+    scanfolder::open_input(root);
     FAIL() << "a missing image was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("0009.jpg is missing"), std::string::npos) << e.what();
@@ -120,14 +120,14 @@ TEST(ScanFolder, ReadsManifestJournalAndBackground) {
 TEST(ScanFolder, PlainFolderTakesAnglesFromAList) {
   sfm_test::TempDir dir("sfm-plain-folder");
   for (const char* name : {"b.png", "a.png", "notes.txt"}) write_file(dir.path() / name, "x");
-  scan::ScanInput input = scan::open_input(dir.path());
+  scanfolder::ScanInput input = scanfolder::open_input(dir.path());
   EXPECT_FALSE(input.is_scan_folder);
   ASSERT_EQ(input.shots.size(), 2u);
   EXPECT_EQ(input.shots[0].name, "a.png");
   EXPECT_FALSE(input.has_angles());
-  scan::apply_angles(input, scan::parse_angle_list("a.png 0\nb.png 90\n", "list"));
+  scanfolder::apply_angles(input, scanfolder::parse_angle_list("a.png 0\nb.png 90\n", "list"));
   EXPECT_TRUE(input.has_angles());
-  EXPECT_THROW(scan::apply_angles(input, scan::parse_angle_list("a.png 0\n", "l")),
+  EXPECT_THROW(scanfolder::apply_angles(input, scanfolder::parse_angle_list("a.png 0\n", "l")),
                std::runtime_error);
 }
 
@@ -138,9 +138,9 @@ Eigen::Matrix3d tilt() {
 
 // Poses of a camera on a tilted ring looking at its centre, at -angle about the ring's axis (the
 // object turns by +angle).
-std::vector<sfm::Pose> ring_poses(const std::vector<double>& angles, double radius, double height) {
+std::vector<geometry::Pose> ring_poses(const std::vector<double>& angles, double radius, double height) {
   const Eigen::Vector3d offset(0.4, -0.2, 1.0);
-  std::vector<sfm::Pose> poses;
+  std::vector<geometry::Pose> poses;
   for (double a : angles) {
     const double r = a * M_PI / 180;
     const Eigen::Vector3d c(radius * std::cos(-r), radius * std::sin(-r), height);
@@ -150,7 +150,7 @@ std::vector<sfm::Pose> ring_poses(const std::vector<double>& angles, double radi
     rotation.row(0) = x;
     rotation.row(1) = z.cross(x);
     rotation.row(2) = z;
-    poses.push_back(sfm::Pose::from_center(rotation * tilt().transpose(), tilt() * c + offset));
+    poses.push_back(geometry::Pose::from_center(rotation * tilt().transpose(), tilt() * c + offset));
   }
   return poses;
 }
@@ -158,23 +158,23 @@ std::vector<sfm::Pose> ring_poses(const std::vector<double>& angles, double radi
 TEST(RingFit, RecoversRadiusDirectionAndAngleErrors) {
   const std::vector<double> angles = {0, 22.5, 70, 130, 200, 250, 300};
   std::vector<Eigen::Vector3d> centers;
-  for (const sfm::Pose& p : ring_poses(angles, 5.0, 1.0)) centers.push_back(p.center());
+  for (const geometry::Pose& p : ring_poses(angles, 5.0, 1.0)) centers.push_back(p.center());
   std::vector<double> commanded = angles;
   commanded[3] += 0.5;  // one shot commanded half a degree off
-  const sfm::RingFit fit = sfm::fit_ring(centers, commanded);
+  const geometry::RingFit fit = geometry::fit_ring(centers, commanded);
   EXPECT_NEAR(fit.radius, 5.0, 1e-9);
   EXPECT_LT(fit.rms_residual, 1e-9);
   // The camera turns by -commanded about the ring's axis: the fitted axis, signed by the turning
   // direction, is the opposite of it.
   EXPECT_NEAR((fit.angle_sign * fit.axis).dot(tilt() * Eigen::Vector3d::UnitZ()), -1.0, 1e-9);
   EXPECT_NEAR(fit.max_abs_angle_error_deg, 0.5 * 6 / 7, 1e-6);  // offset absorbs 1/7 of it
-  EXPECT_THROW(sfm::fit_ring({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}), std::invalid_argument);
+  EXPECT_THROW(geometry::fit_ring({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}), std::invalid_argument);
 }
 
 TEST(TurntableCalibration, PosesFromAnglesMatchTheRingItWasFittedFrom) {
   const std::vector<double> angles = {0, 40, 95, 150, 210, 260, 320};
-  const std::vector<sfm::Pose> truth = ring_poses(angles, 5.0, 1.5);
-  scan::CameraIntrinsics camera;
+  const std::vector<geometry::Pose> truth = ring_poses(angles, 5.0, 1.5);
+  scanfolder::CameraIntrinsics camera;
   camera.width = 640;
   camera.height = 480;
   camera.fx = camera.fy = 800;
@@ -191,9 +191,9 @@ TEST(TurntableCalibration, PosesFromAnglesMatchTheRingItWasFittedFrom) {
   const sfm::TurntableCalibration loaded = sfm::load_calibration(dir.path() / "cal.json");
   // Poses at new angles, compared with the truth after a similarity (the frames differ).
   const std::vector<double> fresh = {10, 77, 133, 181, 243, 299, 351};
-  std::vector<sfm::Pose> posed;
+  std::vector<geometry::Pose> posed;
   for (double a : fresh) posed.push_back(loaded.pose_at(a));
-  const sfm::PoseErrors errors = sfm::compare_poses(posed, ring_poses(fresh, 5.0, 1.5));
+  const geometry::PoseErrors errors = geometry::compare_poses(posed, ring_poses(fresh, 5.0, 1.5));
   EXPECT_NEAR(errors.alignment.scale, 1.0, 1e-9);
   EXPECT_LT(errors.max_position_error, 1e-9);
   EXPECT_LT(errors.max_rotation_error_deg, 1e-6);
@@ -206,49 +206,49 @@ TEST(TurntableCalibration, UpsideDownShotsKeepTheirOwnOrientation) {
   // Middlebury's upper views: the object turned over, seen as a roll of the camera plus a small
   // tilt that a plain 180° roll would miss.
   const std::vector<double> angles = {0, 50, 100, 150, 200, 250, 300, 330};
-  std::vector<sfm::Pose> poses = ring_poses(angles, 4.0, 1.0);
+  std::vector<geometry::Pose> poses = ring_poses(angles, 4.0, 1.0);
   std::vector<bool> flipped(angles.size(), false);
   const Eigen::Matrix3d roll_and_tilt =
       Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitX()) * Eigen::Vector3d(-1, -1, 1).asDiagonal();
   for (size_t i = 4; i < angles.size(); ++i) {
     flipped[i] = true;
-    poses[i] = sfm::Pose::from_center(roll_and_tilt * poses[i].rotation, poses[i].center());
+    poses[i] = geometry::Pose::from_center(roll_and_tilt * poses[i].rotation, poses[i].center());
   }
-  scan::CameraIntrinsics camera;
+  scanfolder::CameraIntrinsics camera;
   camera.width = camera.height = 100;
   camera.fx = camera.fy = 100;
   const sfm::TurntableCalibration cal =
       sfm::calibrate_turntable(poses, angles, flipped, {0.4, -0.2, 1.0}, camera, "synthetic");
   ASSERT_TRUE(cal.upside_down_at_zero.has_value());
-  std::vector<sfm::Pose> posed;
+  std::vector<geometry::Pose> posed;
   for (size_t i = 0; i < angles.size(); ++i) posed.push_back(cal.pose_at(angles[i], flipped[i]));
-  const sfm::PoseErrors errors = sfm::compare_poses(posed, poses);
+  const geometry::PoseErrors errors = geometry::compare_poses(posed, poses);
   EXPECT_LT(errors.max_position_error, 1e-9);
   EXPECT_LT(errors.max_rotation_error_deg, 1e-6);
 }
 
 // A mapper's model on a ring at its commanded angles: the model and the scan it came from.
 struct MappedScan {
-  scan::ScanInput input;
-  sfm::Model model;
+  scanfolder::ScanInput input;
+  colmap::Model model;
 };
 
 MappedScan mapped_scan(const std::vector<double>& angles) {
   MappedScan scan;
-  sfm::Camera camera;
+  colmap::Camera camera;
   camera.id = 1;
   camera.width = 640;
   camera.height = 480;
   camera.params = {800, 800, 320, 240};
   scan.model.cameras[1] = camera;
-  const std::vector<sfm::Pose> poses = ring_poses(angles, 5.0, 1.5);
+  const std::vector<geometry::Pose> poses = ring_poses(angles, 5.0, 1.5);
   for (size_t i = 0; i < angles.size(); ++i) {
-    scan::Shot shot;
+    scanfolder::Shot shot;
     shot.index = static_cast<int>(i);
     shot.name = std::to_string(i) + ".jpg";
     shot.commanded_deg = angles[i];
     scan.input.shots.push_back(shot);
-    sfm::Image image;
+    colmap::Image image;
     image.id = static_cast<uint32_t>(i + 1);
     image.camera_id = 1;
     image.name = shot.name;
@@ -318,12 +318,12 @@ TEST(RingPoses, TooFewRegisteredShotsMakeNoRing) {
 TEST(TurntableCalibration, IsStoredBesideTheMachineProfile) {
   EXPECT_EQ(sfm::calibration_path_for_profile("/etc/scanner/turntable.toml"),
             std::filesystem::path("/etc/scanner/turntable.calibration.json"));
-  EXPECT_TRUE(std::filesystem::is_regular_file(sfm::default_profile()));
-  sfm::CalibrateCommand command;
+  EXPECT_TRUE(std::filesystem::is_regular_file(pipeline::default_profile()));
+  pipeline::CalibrateCommand command;
   command.input = std::filesystem::temp_directory_path();
   command.profile = "/nonexistent/machine.toml";
   std::ostringstream out, err;
-  EXPECT_EQ(sfm::run_calibrate(command, out, err), 1);
+  EXPECT_EQ(pipeline::run_calibrate(command, out, err), 1);
   EXPECT_NE(err.str().find("machine profile /nonexistent/machine.toml not found"),
             std::string::npos)
       << err.str();

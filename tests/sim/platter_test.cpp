@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/platter.h"
+#include "sim/platter_physics.h"
 #include "sim/platter_history.h"
 
 namespace {

@@ -1,4 +1,4 @@
-# The real turntable.elf in the simavr harness (firmware/simavr): protocol, motion, alarms,
+# The real turntable.elf in the simavr harness (host/src/simavr): protocol, motion, alarms,
 # watchdog and the pty path. The decoding of the pins is tested on its own, without firmware.
 if(NOT SCANNER_HAVE_SIMAVR)
   # Shown as skipped (not passed) in the CTest summary, with the reason in the log.

@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "signals.h"
-#include "simulated_board.h"
-#include "wire_console.h"
+#include "simavr/signals.h"
+#include "simavr/simulated_board.h"
+#include "simavr/wire_console.h"
 
 namespace simavr_test {
 

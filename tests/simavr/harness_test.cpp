@@ -7,9 +7,9 @@
 #include <fstream>
 #include <memory>
 
-#include "signals.h"
-#include "simulated_board.h"
-#include "wire_console.h"
+#include "simavr/signals.h"
+#include "simavr/simulated_board.h"
+#include "simavr/wire_console.h"
 
 namespace {
 

@@ -12,7 +12,7 @@
 
 #include "board/board_client.h"
 #include "board_fixture.h"
-#include "pty_bridge.h"
+#include "simavr/pty_bridge.h"
 #include "serial/pty_port.h"
 
 namespace simavr_test {

@@ -2,7 +2,7 @@
 // test's step counts and duty cycles rest on.
 #include <gtest/gtest.h>
 
-#include "signals.h"
+#include "simavr/signals.h"
 
 namespace {
 

@@ -44,7 +44,7 @@ class Turning : public sim::PlatterClock {
 
 int main() {
   sim::SceneOptions options;
-  options.bunny_ply = SCANNER_DATA_DIR "/meshes/bunny.ply";
+  options.bunny_ply = SCANNER_PROJECT_DATA_DIR "/meshes/bunny.ply";
   const bool bunny = std::filesystem::exists(options.bunny_ply);
   options.objects = {sim::PlacedObject{bunny ? sim::ObjectKind::kBunny : sim::ObjectKind::kVase}};
   sim::Scene scene;

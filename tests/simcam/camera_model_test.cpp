@@ -11,7 +11,7 @@
 #include <iostream>
 
 #include "profile/machine_profile.h"
-#include "sim/ground_truth.h"
+#include "sim/capture_truth.h"
 #include "sim/render_camera.h"
 
 namespace {

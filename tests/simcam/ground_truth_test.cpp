@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "profile/machine_profile.h"
-#include "sim/ground_truth.h"
+#include "sim/capture_truth.h"
 #include "sim/render_camera.h"
 #include "sim/scene_ply.h"
 #include "simcam_scene.h"
@@ -77,7 +77,7 @@ TEST(GroundTruth, StoresACapturesRecordAndMaskInTheScanFolder) {
     metadata[k] = v.is_string() ? v.get<std::string>() : v.dump();
   sim::store_ground_truth(dir / "groundtruth", "0001", metadata);
 
-  const nlohmann::json j = sim::read_ground_truth(dir / "groundtruth" / "cameras" / "0001.json");
+  const nlohmann::json j = scanfolder::read_capture_truth(dir / "groundtruth" / "cameras" / "0001.json");
   EXPECT_NEAR(j["platter_angle_deg"].get<double>(), 30, 1e-9);
   const cv::Mat mask =
       cv::imread((dir / "groundtruth" / "masks" / "0001.png").string(), cv::IMREAD_UNCHANGED);

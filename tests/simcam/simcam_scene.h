@@ -37,7 +37,7 @@ inline const sim::Scene& scene_with(sim::ObjectKind kind) {
 }
 
 inline std::filesystem::path bunny_path() {
-  return std::filesystem::path(SCANNER_DATA_DIR) / "meshes" / "bunny.ply";
+  return std::filesystem::path(SCANNER_PROJECT_DATA_DIR) / "meshes" / "bunny.ply";
 }
 
 }  // namespace simcam_test

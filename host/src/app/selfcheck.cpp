@@ -40,10 +40,12 @@ CheckItem program_item(const std::string& program, bool required, const std::str
   return item;
 }
 
+// `origin` says where a data set comes from; empty for build products.
 CheckItem path_item(const std::string& name, const std::filesystem::path& path, bool required,
-                    const std::string& hint) {
+                    const std::string& hint, const std::string& origin = "") {
   const bool present = std::filesystem::exists(path);
-  return {name, present, required, present ? path.string() : path.string() + " missing: " + hint};
+  const std::string where = origin.empty() ? path.string() : path.string() + " (" + origin + ")";
+  return {name, present, required, present ? where : where + " missing: " + hint};
 }
 
 CheckItem serial_ports_item() {
@@ -65,7 +67,8 @@ CheckItem serial_ports_item() {
 }  // namespace
 
 std::vector<CheckItem> run_selfcheck() {
-  const std::filesystem::path data = std::filesystem::path(SCANNER_DATA_DIR).lexically_normal();
+  const std::filesystem::path shared = std::filesystem::path(SCANNER_DATA_DIR).lexically_normal();
+  const std::filesystem::path own = std::filesystem::path(SCANNER_PROJECT_DATA_DIR).lexically_normal();
   return {
       {"protocol", true, true, "v" + std::to_string(proto::kProtocolVersion) + " at " +
                                    std::to_string(proto::kBaudRate) + " baud"},
@@ -74,8 +77,11 @@ std::vector<CheckItem> run_selfcheck() {
       program_item("avrdude", false, "avrdude", {}, ""),
       program_item("simavr", false, "simavr", {}, ""),
       path_item("firmware image", SCANNER_FIRMWARE_HEX, false, "build with avr-gcc installed"),
-      path_item("bunny mesh", data / "meshes/bunny.ply", false, "set -DSCANNER_DATA_DIR"),
-      path_item("middlebury data", data / "middlebury/templeSparseRing", false, "set -DSCANNER_DATA_DIR"),
+      path_item("bunny mesh", own / "meshes/bunny.ply", false,
+                "the repository's data/ (the simulator falls back to the vase)", "in the repository"),
+      path_item("middlebury data", shared / "middlebury/templeSparseRing", false,
+                "only tests use it: put it in ../shared/data or set -DSCANNER_DATA_DIR",
+                "outside the repository (SCANNER_DATA_DIR)"),
       serial_ports_item(),
   };
 }
