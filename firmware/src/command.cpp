@@ -217,10 +217,10 @@ struct Verb {
   Handler handler;
 };
 const Verb kVerbs[] PROTO_FLASH_ATTR = {
-    {"INFO", info}, {"STATUS", status}, {"MOVE", move_abs}, {"MOVR", move_rel},
-    {"SPIN", spin}, {"STOP", stop},     {"ESTOP", estop},   {"CLEAR", clear},
-    {"HOME", home}, {"ZERO", zero},     {"OUT", outputs},   {"MANUAL", manual},
-    {"GET", get},   {"SET", set},       {"SAVE", save},     {"DEFAULTS", defaults},
+    {"INFO", info},       {"STATUS", status}, {"MOVE", move_abs}, {"MOVR", move_rel},
+    {"SPIN", spin},       {"STOP", stop},     {"ESTOP", estop},   {"CLEAR", clear},
+    {"HOME", home},       {"ZERO", zero},     {"OUT", outputs},   {"MANUAL", manual},
+    {"GET", get},         {"SET", set},       {"SAVE", save},     {"DEFAULTS", defaults},
     {"SESSION", session},
 };
 

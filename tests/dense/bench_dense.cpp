@@ -16,8 +16,8 @@
 
 #include "cloud/dbscan.h"
 #include "cloud/outliers.h"
-#include "synthetic_scene.h"
 #include "mvs/dense_stereo.h"
+#include "synthetic_scene.h"
 
 namespace {
 
@@ -106,7 +106,8 @@ std::vector<Eigen::Vector3f> million_points() {
   std::vector<Eigen::Vector3f> points;
   for (int b = 0; b < 8; ++b) {
     const Eigen::Vector3f c(unit(rng) * 0.7f, unit(rng) * 0.7f, unit(rng) * 0.7f);
-    for (int i = 0; i < 118750; ++i) points.push_back(c + Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)));
+    for (int i = 0; i < 118750; ++i)
+      points.push_back(c + Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)));
   }
   while (points.size() < 1000000) points.emplace_back(unit(rng), unit(rng), unit(rng));
   return points;
@@ -121,7 +122,9 @@ void bench_cloud() {
 
   cloud::DbscanResult ours, ours_single;
   const double t_ours = seconds([&] { ours = cloud::dbscan(points, {eps, 10, 2'000'000}); });
-  const double t_single = seconds([&] { ours_single = cloud::dbscan(points, {eps, 1, 2'000'000}); });
+  const double t_single = seconds([&] {
+    ours_single = cloud::dbscan(points, {eps, 1, 2'000'000});
+  });
   std::vector<pcl::PointIndices> pcl_clusters;
   const double t_pcl = seconds([&] {
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);

@@ -34,7 +34,8 @@ double load_average() {
 int main(int argc, char** argv) {
   const int shots = argc > 1 ? std::stoi(argv[1]) : 80;
   const int width = argc > 2 ? std::stoi(argv[2]) : 1280;
-  const fs::path scan = argc > 3 ? fs::path(argv[3]) : fs::temp_directory_path() / "bench-dense-stage";
+  const fs::path scan =
+      argc > 3 ? fs::path(argv[3]) : fs::temp_directory_path() / "bench-dense-stage";
   const fs::path bunny = fs::path(SCANNER_PROJECT_DATA_DIR) / "meshes" / "bunny.ply";
   if (!fs::is_regular_file(bunny)) {
     std::fprintf(stderr, "bench_dense_stage: reference data missing: %s\n", bunny.c_str());
@@ -64,10 +65,12 @@ int main(int argc, char** argv) {
     std::cerr << log.str();
     return 1;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
-  const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(scan / "reconstruction" / "metrics.json"));
+  const nlohmann::json metrics =
+      nlohmann::json::parse(std::ifstream(scan / "reconstruction" / "metrics.json"));
   const nlohmann::json& dense = metrics.at("dense");
   const double dense_s = dense.at("total_seconds").get<double>();
   std::printf("dense_stage_views=%d\ndense_stage_capture_width=%d\n", shots, width);
@@ -84,7 +87,8 @@ int main(int argc, char** argv) {
                 dense["mvs"].at("seconds_per_view").get<double>());
   }
   std::printf("fused_points=%zu\n", dense.at("fused_points").get<size_t>());
-  std::printf("reconstruct_wall_seconds=%.1f\nreconstruct_cpu_seconds_this_process=%.1f\n", wall, cpu);
+  std::printf("reconstruct_wall_seconds=%.1f\nreconstruct_cpu_seconds_this_process=%.1f\n", wall,
+              cpu);
   if (metrics.contains("ground_truth")) {
     const nlohmann::json& truth = metrics["ground_truth"];
     std::printf("fscore=%.3f\nprecision=%.3f\nrecall=%.3f\nfar_points=%zu\n",

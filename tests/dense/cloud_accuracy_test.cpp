@@ -14,8 +14,8 @@
 #include "cloud/ply.h"
 #include "evaluation/cloud_accuracy.h"
 #include "evaluation/ground_truth_accuracy.h"
-#include "pipeline/metrics_json.h"
 #include "evaluation/mesh_distance.h"
+#include "pipeline/metrics_json.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -75,7 +75,7 @@ std::vector<Eigen::Vector3f> offset_points(const cloud::TriangleMesh& mesh, size
 TEST(PointTriangleDistance, InsideOnAnEdgeAndBeyondAVertex) {
   const Eigen::Vector3d a(0, 0, 0), b(4, 0, 0), c(0, 3, 0);
   EXPECT_NEAR(evaluation::point_triangle_distance({1, 1, 2}, a, b, c), 2, 1e-12);
-  EXPECT_NEAR(evaluation::point_triangle_distance({2, -1, 0}, a, b, c), 1, 1e-12);   // below edge ab
+  EXPECT_NEAR(evaluation::point_triangle_distance({2, -1, 0}, a, b, c), 1, 1e-12);  // below edge ab
   EXPECT_NEAR(evaluation::point_triangle_distance({-3, -4, 0}, a, b, c), 5, 1e-12);  // beyond a
   // Beyond the hypotenuse bc (normal (3, 4)/5 from its midpoint (2, 1.5)), 1 up.
   EXPECT_NEAR(evaluation::point_triangle_distance({2 + 0.6, 1.5 + 0.8, 1}, a, b, c), std::sqrt(2.0),
@@ -96,10 +96,10 @@ TEST(MeshDistance, EqualsTheNearestOfAllTrianglesNearAndFar) {
         radius(random);
     double brute = 1e30;
     for (const Eigen::Vector3i& t : mesh.triangles) {
-      brute = std::min(brute, evaluation::point_triangle_distance(p.cast<double>(),
-                                                              mesh.vertices[t[0]].cast<double>(),
-                                                              mesh.vertices[t[1]].cast<double>(),
-                                                              mesh.vertices[t[2]].cast<double>()));
+      brute = std::min(brute,
+                       evaluation::point_triangle_distance(
+                           p.cast<double>(), mesh.vertices[t[0]].cast<double>(),
+                           mesh.vertices[t[1]].cast<double>(), mesh.vertices[t[2]].cast<double>()));
     }
     ASSERT_NEAR(distance.distance(p), brute, 1e-9) << "point " << p.transpose();
   }

@@ -103,8 +103,7 @@ TEST(Dbscan, SameLabelsAsBruteForce) {
       const DbscanResult result = dbscan(points, options);
       const std::vector<int32_t> expected = brute_dbscan(points, eps, 6);
       EXPECT_EQ(result.labels, expected) << "seed " << seed << " eps " << eps;
-      EXPECT_EQ(result.clusters,
-                size_t(*std::max_element(expected.begin(), expected.end()) + 1));
+      EXPECT_EQ(result.clusters, size_t(*std::max_element(expected.begin(), expected.end()) + 1));
     }
   }
 }
@@ -113,8 +112,8 @@ TEST(Dbscan, AutomaticEpsSeparatesClustersFromNoise) {
   // Four blobs far apart in the unit cube, sparse noise: the knee lies between the blobs'
   // spacing and the noise's, so DBSCAN with it finds the four blobs and calls the noise noise.
   Points points;
-  const Eigen::Vector3f centres[4] = {{0.2f, 0.2f, 0.2f}, {0.8f, 0.2f, 0.2f},
-                                      {0.2f, 0.8f, 0.8f}, {0.8f, 0.8f, 0.2f}};
+  const Eigen::Vector3f centres[4] = {
+      {0.2f, 0.2f, 0.2f}, {0.8f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.8f}, {0.8f, 0.8f, 0.2f}};
   std::mt19937 rng(7);
   std::normal_distribution<float> gauss(0, 0.03f);
   std::uniform_real_distribution<float> unit(0, 1);
@@ -134,8 +133,10 @@ TEST(Dbscan, AutomaticEpsSeparatesClustersFromNoise) {
   EXPECT_EQ(result.clusters, 4u);
   size_t noise_kept = 0, blob_dropped = 0;
   for (size_t i = 0; i < points.size(); ++i) {
-    if (i < 8000) blob_dropped += result.labels[i] < 0;
-    else noise_kept += result.labels[i] >= 0;
+    if (i < 8000)
+      blob_dropped += result.labels[i] < 0;
+    else
+      noise_kept += result.labels[i] >= 0;
   }
   EXPECT_LT(blob_dropped, 8000u / 50);  // < 2 % of the object lost
   EXPECT_LT(noise_kept, 200u / 4);      // most noise points are noise

@@ -1,5 +1,5 @@
-// The whole dense stage (pipeline::run_dense) on templeSparseRing posed from its true cameras, and its
-// errors on bad input: no sparse model, colmap missing or failing.
+// The whole dense stage (pipeline::run_dense) on templeSparseRing posed from its true cameras, and
+// its errors on bad input: no sparse model, colmap missing or failing.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -9,12 +9,12 @@
 #include <fstream>
 
 #include "cloud/ply.h"
+#include "colmap/model.h"
 #include "mvs/dense_stereo.h"
 #include "pipeline/dense_stage.h"
 #include "pipeline/metrics_json.h"
-#include "colmap/model.h"
-#include "sfm/reference_poses.h"
 #include "sfm/masks.h"
+#include "sfm/reference_poses.h"
 #include "util/process.h"
 
 namespace {
@@ -157,11 +157,14 @@ TEST(DenseStage, ColmapWithCudaRunsItsOwnPatchMatchStereo) {
   const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
   write_true_model(data / "templeSR_par.txt", ws);
   const fs::path wrapper = ws / "colmap-cuda", calls = ws / "calls.txt";
-  std::ofstream(wrapper) << "#!/bin/sh\n"
-                            "if [ \"$1\" = -h ]; then echo 'COLMAP 3.8 (Commit 0 with CUDA)'; exit 0; fi\n"
-                            "echo \"$@\" >> " << calls.string() << "\n"
-                            "if [ \"$1\" = patch_match_stereo ]; then echo 'no CUDA device'; exit 1; fi\n"
-                            "exec colmap \"$@\"\n";
+  std::ofstream(wrapper)
+      << "#!/bin/sh\n"
+         "if [ \"$1\" = -h ]; then echo 'COLMAP 3.8 (Commit 0 with CUDA)'; exit 0; fi\n"
+         "echo \"$@\" >> "
+      << calls.string()
+      << "\n"
+         "if [ \"$1\" = patch_match_stereo ]; then echo 'no CUDA device'; exit 1; fi\n"
+         "exec colmap \"$@\"\n";
   fs::permissions(wrapper, fs::perms::owner_all);
   EXPECT_TRUE(mvs::colmap_has_cuda(wrapper.string()));
   EXPECT_FALSE(mvs::colmap_has_cuda("colmap")) << "Debian's COLMAP 3.8 is built without CUDA";
@@ -183,7 +186,8 @@ TEST(DenseStage, ColmapWithCudaRunsItsOwnPatchMatchStereo) {
   }
   EXPECT_NE(pmvs.find("--workspace_path " + (ws / "dense").string()), std::string::npos) << pmvs;
   EXPECT_NE(pmvs.find("--PatchMatchStereo.geom_consistency true"), std::string::npos) << pmvs;
-  EXPECT_FALSE(fs::exists(ws / "dense" / "stereo" / "depth_maps" / "templeSR0001.png.geometric.bin"))
+  EXPECT_FALSE(
+      fs::exists(ws / "dense" / "stereo" / "depth_maps" / "templeSR0001.png.geometric.bin"))
       << "the CPU PatchMatch ran as well";
   fs::remove_all(ws);
 }

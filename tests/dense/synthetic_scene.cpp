@@ -53,9 +53,9 @@ mvs::View ring_view(float angle_deg, float distance, int width, int height, cons
       // 2x2 supersampling against aliasing.
       float sum = 0;
       for (int s = 0; s < 4; ++s) {
-        const Eigen::Vector3f d = view.R.transpose() *
-                                  (K_inv * Eigen::Vector3f(u - 0.25f + 0.5f * (s & 1),
-                                                           v - 0.25f + 0.5f * (s >> 1), 1));
+        const Eigen::Vector3f d =
+            view.R.transpose() *
+            (K_inv * Eigen::Vector3f(u - 0.25f + 0.5f * (s & 1), v - 0.25f + 0.5f * (s >> 1), 1));
         const float along = hit(C, d, sphere);
         if (along > 0) sum += texture(C + along * d);
       }

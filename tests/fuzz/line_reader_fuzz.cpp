@@ -16,7 +16,9 @@ void require(bool condition) {
   if (!condition) abort();
 }
 
-bool inside(const char* p, uint8_t len) { return p >= storage && p + len <= storage + kCapacity; }
+bool inside(const char* p, uint8_t len) {
+  return p >= storage && p + len <= storage + kCapacity;
+}
 
 void check_line(const proto::Line& line) {
   require(line.word != nullptr && line.word_len > 0 && inside(line.word, line.word_len));
@@ -52,6 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   reader.feed(hex[crc >> 4]);
   reader.feed(hex[crc & 0xF]);
   require(reader.feed('\n') == proto::FeedResult::kLine);
-  require(reader.line().has_seq && reader.line().seq == 7 && reader.line().word_is(PROTO_STR("INFO")));
+  require(reader.line().has_seq && reader.line().seq == 7 &&
+          reader.line().word_is(PROTO_STR("INFO")));
   return 0;
 }

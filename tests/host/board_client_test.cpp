@@ -14,9 +14,9 @@ namespace {
 // (one reply each, the stored reply again for a repeated sequence number), with faults on request.
 class FakeBoard : public serial::ByteStream {
  public:
-  int drop_replies = 0;        // replies lost on the way to the host
-  int corrupt_replies = 0;     // ok replies with one byte changed on the way
-  int damage_commands = 0;     // commands that arrive damaged (answered err without seq)
+  int drop_replies = 0;     // replies lost on the way to the host
+  int corrupt_replies = 0;  // ok replies with one byte changed on the way
+  int damage_commands = 0;  // commands that arrive damaged (answered err without seq)
   std::vector<std::string> executed;
 
   void write(const std::string& bytes) override {
@@ -34,8 +34,9 @@ class FakeBoard : public serial::ByteStream {
       }
       const std::string verb(line.word, line.word_len);
       executed.push_back(verb);
-      last_reply_ = verb == "FAIL" ? make_line("err", line.has_seq, line.seq, "code=9 msg=out_of_range")
-                                   : make_line("ok", line.has_seq, line.seq, "verb=" + verb);
+      last_reply_ = verb == "FAIL"
+                        ? make_line("err", line.has_seq, line.seq, "code=9 msg=out_of_range")
+                        : make_line("ok", line.has_seq, line.seq, "verb=" + verb);
       have_last_ = line.has_seq;
       last_seq_ = line.seq;
       emit(last_reply_, true);
@@ -65,7 +66,8 @@ class FakeBoard : public serial::ByteStream {
     output_ += line;
   }
 
-  static std::string make_line(const char* word, bool has_seq, uint16_t seq, const std::string& fields) {
+  static std::string make_line(const char* word, bool has_seq, uint16_t seq,
+                               const std::string& fields) {
     char buffer[proto::kMaxBoardLine];
     proto::LineWriter writer(buffer, sizeof buffer);
     writer.word(proto::FlashStr::of(word));
@@ -168,7 +170,7 @@ TEST(BoardClient, RejectsCommandsThatCannotBeFramed) {
   EXPECT_THROW(client.command("MOVE deg=1*2"), std::invalid_argument);
   EXPECT_THROW(client.command("STATUS?"), std::invalid_argument);
   EXPECT_THROW(client.command("MOVE deg=1!"), std::invalid_argument);
-  EXPECT_THROW(client.command("SET pos_ms=~100"), std::invalid_argument);    // resume
+  EXPECT_THROW(client.command("SET pos_ms=~100"), std::invalid_argument);   // resume
   EXPECT_THROW(client.command("SET pos_ms=1\x18"), std::invalid_argument);  // Ctrl-X: reset
   EXPECT_THROW(client.command(std::string(65, 'A')), std::invalid_argument);
   EXPECT_TRUE(fake.executed.empty());

@@ -16,13 +16,16 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("scanner_camera_" + name + "_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("scanner_camera_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
 
-void write_bytes(const fs::path& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
 
 TEST(FolderCamera, ReturnsEveryImageUnchangedInNameOrderThenStops) {
   const fs::path dir = fresh_dir("folder");
@@ -81,10 +84,11 @@ TEST(OpenCvCamera, ReadsAVideoFileFrameByFrame) {
   const fs::path video = fresh_dir("video") / "turn.avi";
   {
     // OpenCV's own MJPEG-in-AVI writer: needs no codec library.
-    cv::VideoWriter writer(video.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10,
-                           cv::Size(64, 48));
+    cv::VideoWriter writer(video.string(), cv::CAP_OPENCV_MJPEG,
+                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
     ASSERT_TRUE(writer.isOpened());
-    for (int i = 0; i < 4; ++i) writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(30 + 60 * i)));
+    for (int i = 0; i < 4; ++i)
+      writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(30 + 60 * i)));
   }
   camera::OpenCvCamera cam(video.string());
   for (int i = 0; i < 4; ++i) {
@@ -110,7 +114,8 @@ TEST(OpenCvCamera, UnopenableSourceIsAClearError) {
 // A shutter line whose "camera" writes an image into the pickup folder, slowly, after each pulse.
 class FakeShutterLine : public camera::OutputLine {
  public:
-  FakeShutterLine(fs::path folder, bool camera_answers) : folder_(std::move(folder)), answers_(camera_answers) {}
+  FakeShutterLine(fs::path folder, bool camera_answers)
+      : folder_(std::move(folder)), answers_(camera_answers) {}
   ~FakeShutterLine() override {
     if (writer_.joinable()) writer_.join();
   }
@@ -128,7 +133,10 @@ class FakeShutterLine : public camera::OutputLine {
         });
       }
     }
-    if (!active && active_) pulse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - activated_).count();
+    if (!active && active_)
+      pulse_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - activated_)
+              .count();
     active_ = active;
   }
   std::string describe() const override { return "fake line"; }
@@ -155,7 +163,8 @@ TEST(GpioShutterCamera, PulsesTheLineAndWaitsForTheWholeNewFile) {
   options.stable_ms = 60;  // shorter than the writer's pause: only the EOI check waits it out
   camera::GpioShutterCamera cam(std::move(line), dir, options);
   const camera::Frame frame = cam.capture();
-  EXPECT_EQ(std::string(frame.encoded.begin(), frame.encoded.end()), "\xFF\xD8 first half second half\xFF\xD9");
+  EXPECT_EQ(std::string(frame.encoded.begin(), frame.encoded.end()),
+            "\xFF\xD8 first half second half\xFF\xD9");
   EXPECT_EQ(probe->pulses, 1);
   EXPECT_GE(probe->pulse_ms, 40);
   EXPECT_FALSE(probe->active());
@@ -186,14 +195,15 @@ class FakeTether : public camera::Tether {
   std::string model() override { return "Fake EOS"; }
   std::vector<uint8_t> capture(std::string* name) override {
     const int outcome = outcomes.at(static_cast<size_t>(captures++));
-    if (outcome != 0) throw camera::TetherError(outcome, "scripted failure " + std::to_string(outcome));
+    if (outcome != 0)
+      throw camera::TetherError(outcome, "scripted failure " + std::to_string(outcome));
     *name = "IMG_" + std::to_string(captures) + ".CR2";
     return {1, 2, 3};
   }
 };
 
-constexpr int kBusy = -110;    // GP_ERROR_CAMERA_BUSY
-constexpr int kIo = -7;        // GP_ERROR_IO
+constexpr int kBusy = -110;     // GP_ERROR_CAMERA_BUSY
+constexpr int kIo = -7;         // GP_ERROR_IO
 constexpr int kNoModel = -105;  // GP_ERROR_MODEL_NOT_FOUND
 
 camera::TetherOptions quick() {
@@ -224,7 +234,8 @@ TEST(TetheredCamera, ReconnectsOnceAfterAnIoErrorAndGivesUpAfterTwo) {
   EXPECT_NO_THROW(cam.capture());
   EXPECT_EQ(fake->connects, 2);
   EXPECT_THROW(cam.capture(), camera::TetherError);
-  EXPECT_THROW(cam.capture(), camera::TetherError) << "errors other than busy and I/O are not retried";
+  EXPECT_THROW(cam.capture(), camera::TetherError)
+      << "errors other than busy and I/O are not retried";
   EXPECT_EQ(fake->captures, 5);
 }
 

@@ -51,11 +51,14 @@ distance_mm = 333.5
 }
 
 TEST(MachineProfile, RejectsBadValuesNamingTheKey) {
-  EXPECT_NE(load_error("[motor]\nmax_speed = 0\n").find("[motor] max_speed must be in"), std::string::npos);
+  EXPECT_NE(load_error("[motor]\nmax_speed = 0\n").find("[motor] max_speed must be in"),
+            std::string::npos);
   EXPECT_NE(load_error("[motor]\ntype = \"servo\"\n").find("must be one of \"stepper\", \"dc\""),
             std::string::npos);
-  EXPECT_NE(load_error("[motor]\nhold_duty = 2.5\n").find("hold_duty must be an integer"), std::string::npos);
-  EXPECT_NE(load_error("[gear]\nmotor_teeth = 7\n").find("whole number of steps"), std::string::npos);
+  EXPECT_NE(load_error("[motor]\nhold_duty = 2.5\n").find("hold_duty must be an integer"),
+            std::string::npos);
+  EXPECT_NE(load_error("[gear]\nmotor_teeth = 7\n").find("whole number of steps"),
+            std::string::npos);
   EXPECT_NE(load_error("[motor\n").find(":1:"), std::string::npos);
 }
 
@@ -99,11 +102,13 @@ TEST(MachineProfile, FirmwareHeaderCarriesTheProfilesNumbers) {
   const profile::MachineProfile p = profile::load_profile(MACHINE_PROFILE_PATH);
   const std::string header = profile::firmware_defaults_header(p, "turntable.toml");
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(header, m, std::regex(R"(#define MACHINE_GEAR_PLATTER_TEETH (\d+))")));
+  ASSERT_TRUE(
+      std::regex_search(header, m, std::regex(R"(#define MACHINE_GEAR_PLATTER_TEETH (\d+))")));
   EXPECT_EQ(std::stoul(m[1]), p.gear_platter_teeth);
   ASSERT_TRUE(std::regex_search(header, m, std::regex(R"(#define MACHINE_MAX_SPEED (\d+)UL)")));
   EXPECT_EQ(std::stoul(m[1]), p.max_speed);
-  EXPECT_NE(header.find("#define MACHINE_STEP_MODE " + std::to_string(p.step_mode)), std::string::npos);
+  EXPECT_NE(header.find("#define MACHINE_STEP_MODE " + std::to_string(p.step_mode)),
+            std::string::npos);
 }
 
 }  // namespace

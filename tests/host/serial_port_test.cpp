@@ -40,7 +40,8 @@ TEST(SerialPort, TalksBothWaysThroughAPseudoTerminal) {
 
   close(pty.master);
   pty.master = -1;
-  EXPECT_THROW(port.read(64, 100), serial::PortVanished) << "the simulator going away is a vanished port";
+  EXPECT_THROW(port.read(64, 100), serial::PortVanished)
+      << "the simulator going away is a vanished port";
 }
 
 TEST(SerialPort, MissingPortIsAClearError) {

@@ -7,8 +7,12 @@
 
 namespace {
 
-bool milli(const char* s, int32_t* out) { return proto::parse_milli(s, static_cast<uint8_t>(std::strlen(s)), out); }
-bool integer(const char* s, int32_t* out) { return proto::parse_int32(s, static_cast<uint8_t>(std::strlen(s)), out); }
+bool milli(const char* s, int32_t* out) {
+  return proto::parse_milli(s, static_cast<uint8_t>(std::strlen(s)), out);
+}
+bool integer(const char* s, int32_t* out) {
+  return proto::parse_int32(s, static_cast<uint8_t>(std::strlen(s)), out);
+}
 
 TEST(Fixed, ParsesMilliValues) {
   int32_t v = 0;
@@ -24,7 +28,8 @@ TEST(Fixed, ParsesMilliValues) {
 
 TEST(Fixed, RejectsMalformedOrTooPreciseMilliValues) {
   int32_t v = 7;
-  for (const char* bad : {"", "-", ".5", "4.", "4.5000", "1e3", "4,5", "2147483.648", "12a", " 1"}) {
+  for (const char* bad :
+       {"", "-", ".5", "4.", "4.5000", "1e3", "4,5", "2147483.648", "12a", " 1"}) {
     EXPECT_FALSE(milli(bad, &v)) << bad;
   }
   EXPECT_EQ(v, 7) << "a rejected value must leave the output untouched";

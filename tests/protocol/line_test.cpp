@@ -25,7 +25,9 @@ std::string with_checksum(const std::string& body) {
   return body + tail;
 }
 
-std::string field_value(const proto::Field& f) { return std::string(f.value, f.value_len); }
+std::string field_value(const proto::Field& f) {
+  return std::string(f.value, f.value_len);
+}
 
 TEST(Crc8, MatchesTheStandardCheckValue) {
   // CRC-8 with polynomial 0x07, init 0: the catalogued check value for "123456789" is 0xF4.
@@ -111,7 +113,10 @@ TEST(LineReader, IgnoresBlankLines) {
 TEST(LineWriter, WritesALineTheReaderAccepts) {
   char buf[proto::kMaxBoardLine];
   proto::LineWriter writer(buf, sizeof buf);
-  writer.word(PROTO_STR("@done")).seq(9).field(PROTO_STR("pos"), -400).field_milli(PROTO_STR("deg"), -60000);
+  writer.word(PROTO_STR("@done"))
+      .seq(9)
+      .field(PROTO_STR("pos"), -400)
+      .field_milli(PROTO_STR("deg"), -60000);
   const uint8_t n = writer.finish();
   ASSERT_GT(n, 0);
   EXPECT_EQ(std::string(buf, n), with_checksum("@done N9 pos=-400 deg=-60.000"));

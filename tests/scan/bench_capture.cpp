@@ -16,9 +16,9 @@
 #include <unistd.h>
 
 #include "capture/scan_loop.h"
-#include "scanfolder/scan_writer.h"
 #include "fake_turntable.h"
 #include "profile/machine_profile.h"
+#include "scanfolder/scan_writer.h"
 #include "spdlog/spdlog.h"
 
 namespace {

@@ -59,13 +59,18 @@ TEST(ScanConfig, UnknownKeysAreRejectedByName) {
 TEST(ScanConfig, BadValuesAreRejectedWithTheReason) {
   EXPECT_EQ(error_of("images = \"many\"\n"), "scan.toml: images must be an integer");
   EXPECT_EQ(error_of("images = 2.5\n"), "scan.toml: images must be an integer");
-  EXPECT_EQ(error_of("direction = \"up\"\n"), "scan.toml: direction must be \"ccw\" or \"cw\" (is \"up\")");
+  EXPECT_EQ(error_of("direction = \"up\"\n"),
+            "scan.toml: direction must be \"ccw\" or \"cw\" (is \"up\")");
   EXPECT_EQ(error_of("motion = 3\n"), "scan.toml: motion must be a table ([motion])");
   EXPECT_NE(error_of("images = 0\n").find("images must be in 1..3600"), std::string::npos);
-  EXPECT_NE(error_of("[shots]\nreshoots = 99\n").find("shots.reshoots must be in 0..20"), std::string::npos);
-  EXPECT_NE(error_of("[camera]\nbackend = \"webcam\"\n").find("camera.backend must be"), std::string::npos);
-  EXPECT_NE(error_of("[camera]\nbackend = \"opencv\"\n").find("camera.source is required"), std::string::npos);
-  EXPECT_NE(error_of("images = [\n").find("scan.toml:"), std::string::npos) << "a syntax error names the file";
+  EXPECT_NE(error_of("[shots]\nreshoots = 99\n").find("shots.reshoots must be in 0..20"),
+            std::string::npos);
+  EXPECT_NE(error_of("[camera]\nbackend = \"webcam\"\n").find("camera.backend must be"),
+            std::string::npos);
+  EXPECT_NE(error_of("[camera]\nbackend = \"opencv\"\n").find("camera.source is required"),
+            std::string::npos);
+  EXPECT_NE(error_of("images = [\n").find("scan.toml:"), std::string::npos)
+      << "a syntax error names the file";
   EXPECT_EQ(error_of(""), "");
 }
 

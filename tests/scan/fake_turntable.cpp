@@ -1,15 +1,15 @@
 #include "fake_turntable.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <thread>
 #include <utility>
 
-#include "scanfolder/scan_writer.h"
 #include "protocol/fixed.h"
+#include "scanfolder/scan_writer.h"
 
 namespace fakes {
 namespace {
@@ -41,9 +41,13 @@ class FakeLink : public capture::Link {
 
 }  // namespace
 
-std::unique_ptr<capture::Link> fake_link(FakeTurntable& board) { return std::make_unique<FakeLink>(board); }
+std::unique_ptr<capture::Link> fake_link(FakeTurntable& board) {
+  return std::make_unique<FakeLink>(board);
+}
 
-FakeTurntable::FakeTurntable() : random_(seed), start_(Clock::now()) { boot(); }
+FakeTurntable::FakeTurntable() : random_(seed), start_(Clock::now()) {
+  boot();
+}
 
 void FakeTurntable::boot(bool banner) {
   offset_ = true_angle();  // the firmware counts from where the platter happens to be
@@ -73,12 +77,14 @@ void FakeTurntable::advance() {
     done_seq_.reset();
   }
   while (spin_deg_s_ != 0 && t >= next_pos_) {
-    emit("@pos", std::nullopt, "deg=" + milli(reported(spin_from_ + spin_deg_s_ * (next_pos_ - spin_since_))));
+    emit("@pos", std::nullopt,
+         "deg=" + milli(reported(spin_from_ + spin_deg_s_ * (next_pos_ - spin_since_))));
     next_pos_ += pos_every_ms / 1000.0;
   }
 }
 
-void FakeTurntable::emit(const std::string& word, std::optional<uint16_t> seq, const std::string& fields) {
+void FakeTurntable::emit(const std::string& word, std::optional<uint16_t> seq,
+                         const std::string& fields) {
   char buffer[proto::kMaxBoardLine];
   proto::LineWriter writer(buffer, sizeof buffer);
   writer.word(proto::FlashStr::of(word.c_str()));
@@ -93,7 +99,8 @@ void FakeTurntable::emit(const std::string& word, std::optional<uint16_t> seq, c
   }
 }
 
-void FakeTurntable::reply(const std::string& word, const proto::Line& line, const std::string& fields) {
+void FakeTurntable::reply(const std::string& word, const proto::Line& line,
+                          const std::string& fields) {
   emit(word, line.has_seq ? std::optional<uint16_t>(line.seq) : std::nullopt, fields);
 }
 
@@ -118,8 +125,11 @@ void FakeTurntable::write(const std::string& bytes) {
       continue;
     }
     switch (reader_.feed(c)) {
-      case proto::FeedResult::kPending: break;
-      case proto::FeedResult::kError: emit("err", std::nullopt, "code=2 msg=bad_line"); break;
+      case proto::FeedResult::kPending:
+        break;
+      case proto::FeedResult::kError:
+        emit("err", std::nullopt, "code=2 msg=bad_line");
+        break;
       case proto::FeedResult::kLine: {
         const proto::Line& line = reader_.line();
         if (commands_++ == reset_at_command) {
@@ -147,16 +157,19 @@ void FakeTurntable::execute(const proto::Line& line) {
   const std::string verb(line.word, line.word_len);
   if (verb == "INFO") return reply("ok", line, "proto=1 fw=fake-1.0");
   if (verb == "STATUS") {
-    const bool busy = spin_deg_s_ != 0 || (done_seq_ && t < move_end_ + settle_ms / 1000.0) || t < move_end_;
+    const bool busy =
+        spin_deg_s_ != 0 || (done_seq_ && t < move_end_ + settle_ms / 1000.0) || t < move_end_;
     const char* state = held_ ? "hold" : busy ? "moving" : "idle";
-    return reply("ok", line, std::string("state=") + state + " deg=" + milli(reported(true_angle())));
+    return reply("ok", line,
+                 std::string("state=") + state + " deg=" + milli(reported(true_angle())));
   }
   if (verb == "MOVE" || verb == "HOME") {
     if (spin_deg_s_ != 0) return reply("err", line, "code=12 msg=wrong_state");
     if (verb == "HOME" && !has_home_switch) return reply("err", line, "code=14 msg=not_supported");
     const proto::Field* deg = line.find(PROTO_STR("deg"));
     int32_t mdeg = 0;
-    if (verb == "MOVE" && (!deg || !deg->value || !proto::parse_milli(deg->value, deg->value_len, &mdeg))) {
+    if (verb == "MOVE" &&
+        (!deg || !deg->value || !proto::parse_milli(deg->value, deg->value_len, &mdeg))) {
       return reply("err", line, "code=8 msg=bad_value");  // as strict as the firmware
     }
     double target = mdeg / 1000.0 + offset_;
@@ -261,7 +274,8 @@ camera::Frame FakeCamera::capture() {
   const bool blurred = roll < (edge += faults_.blur_rate);
   const bool dark = !blurred && roll < (edge += faults_.dark_rate);
   frame.encoded = platter_image(angle, blurred ? 6 : 0, dark ? 0.05 : 1.0);
-  if (!blurred && !dark && roll < edge + faults_.corrupt_rate) frame.encoded.resize(frame.encoded.size() / 2);
+  if (!blurred && !dark && roll < edge + faults_.corrupt_rate)
+    frame.encoded.resize(frame.encoded.size() / 2);
   true_angles_[scanfolder::sha256_hex(frame.encoded.data(), frame.encoded.size())] = angle;
   return frame;
 }

@@ -20,10 +20,10 @@ namespace fakes {
 
 class FakeTurntable : public serial::ByteStream {
  public:
-  double speed_deg_s = 3600;  // platter speed during moves
-  double accel_deg_s2 = 0;    // 0: full speed at once; else trapezoidal moves
-  int settle_ms = 2;          // between the end of motion and `@done`
-  int pos_every_ms = 5;       // `@pos` interval while spinning
+  double speed_deg_s = 3600;   // platter speed during moves
+  double accel_deg_s2 = 0;     // 0: full speed at once; else trapezoidal moves
+  int settle_ms = 2;           // between the end of motion and `@done`
+  int pos_every_ms = 5;        // `@pos` interval while spinning
   double byte_fault_rate = 0;  // each byte either way: dropped or flipped
   int reset_at_command = -1;   // the firmware restarts when this command (0-based) arrives
   bool quiet_reset = false;    // that restart's `@boot` is lost on the line
@@ -62,7 +62,7 @@ class FakeTurntable : public serial::ByteStream {
   std::string output_;
   std::mt19937 random_;
   Clock::time_point start_;
-  double from_ = 0, to_ = 0;  // physical angles of the current move
+  double from_ = 0, to_ = 0;              // physical angles of the current move
   double move_start_ = 0, move_end_ = 0;  // seconds since start_
   std::optional<uint16_t> done_seq_;
   double spin_deg_s_ = 0, spin_since_ = 0, spin_from_ = 0, next_pos_ = 0;
@@ -74,8 +74,8 @@ class FakeTurntable : public serial::ByteStream {
   int moves_ = 0;
   double motion_seconds_ = 0;
   bool vanished_ = false;
-  bool held_ = false;         // a motion accepted but paused before it started
-  double held_duration_ = 0;  // how long a held move takes once resumed
+  bool held_ = false;           // a motion accepted but paused before it started
+  double held_duration_ = 0;    // how long a held move takes once resumed
   double held_spin_deg_s_ = 0;  // the speed of a held spin
   int resumes_ = 0;
   int failed_opens_ = 0;

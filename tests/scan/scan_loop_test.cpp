@@ -91,7 +91,8 @@ TEST(ScanLoop, InterruptThenResumeGivesTheUninterruptedFolder) {
     fakes::FakeCamera camera(board);
     capture::Turntable turntable(fakes::fake_link(board), fast());
     turntable.connect();
-    scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(fresh_dir("whole"), manifest(24));
+    scanfolder::ScanFolder folder =
+        scanfolder::ScanFolder::create(fresh_dir("whole"), manifest(24));
     capture::run_capture(folder, turntable, camera, {});
     for (const auto& shot : folder.shots()) whole.push_back(shot.file + " " + shot.sha256);
   }

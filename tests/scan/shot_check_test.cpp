@@ -47,7 +47,8 @@ TEST(ShotCheck, BlurIsJudgedAgainstTheRunningMedian) {
   capture::ShotChecker checker({});
   const capture::ShotQuality blurred = capture::measure_shot(fakes::platter_image(0, 6));
   EXPECT_FALSE(checker.problem(blurred)) << "nothing to compare with before the first shot";
-  for (double angle : {0.0, 4.5, 9.0}) checker.accept(capture::measure_shot(fakes::platter_image(angle)).sharpness);
+  for (double angle : {0.0, 4.5, 9.0})
+    checker.accept(capture::measure_shot(fakes::platter_image(angle)).sharpness);
   const auto problem = checker.problem(blurred);
   ASSERT_TRUE(problem);
   EXPECT_NE(problem->find("blurred"), std::string::npos);

@@ -59,8 +59,8 @@ size_t journal_lines(const fs::path& dir) {
 }
 
 std::vector<std::string> sim_flags() {
-  return {"--sim", "--sim-object", "vase", "--sim-width", "160", "--sim-height", "120",
-          "--sim-speed", "20", "--home", "--no-reconstruct"};
+  return {"--sim",       "--sim-object", "vase",   "--sim-width",     "160", "--sim-height", "120",
+          "--sim-speed", "20",           "--home", "--no-reconstruct"};
 }
 
 std::vector<std::string> with(std::vector<std::string> head, const std::vector<std::string>& tail) {
@@ -74,25 +74,28 @@ TEST(SimScanResume, CtrlCThenResumeGivesTheUninterruptedFolder) {
   fs::create_directories(kTmp);
   const fs::path cut = kTmp / "cut", whole = kTmp / "whole";
 
-  const pid_t scan = spawn(with({"scan", "--images", std::to_string(kImages), "--out", cut.string()},
-                                sim_flags()),
-                           kTmp / "cut.log");
+  const pid_t scan =
+      spawn(with({"scan", "--images", std::to_string(kImages), "--out", cut.string()}, sim_flags()),
+            kTmp / "cut.log");
   const auto deadline = std::chrono::steady_clock::now() + 90s;
-  while (journal_lines(cut) < 6 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
+  while (journal_lines(cut) < 6 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
   ASSERT_GE(journal_lines(cut), 6u) << text_of(kTmp / "cut.log");
   kill(scan, SIGINT);
   ASSERT_EQ(wait_exit(scan), 130) << text_of(kTmp / "cut.log");
   const size_t kept = journal_lines(cut);
   EXPECT_LT(kept, static_cast<size_t>(kImages)) << "the scan ended before Ctrl-C took effect";
   const std::string cut_log = text_of(kTmp / "cut.log");
-  EXPECT_NE(cut_log.find("scan interrupted: " + std::to_string(kept) + "/20"), std::string::npos) << cut_log;
+  EXPECT_NE(cut_log.find("scan interrupted: " + std::to_string(kept) + "/20"), std::string::npos)
+      << cut_log;
   EXPECT_NE(text_of(cut / "scan.log").find("motor stopped, outputs off"), std::string::npos)
       << text_of(cut / "scan.log");
   for (const fs::directory_entry& e : fs::directory_iterator(cut / "images")) {
     EXPECT_NE(e.path().extension(), ".tmp") << "a half-written image was left: " << e.path();
   }
 
-  const pid_t resume = spawn(with({"scan", "--resume", cut.string()}, sim_flags()), kTmp / "resume.log");
+  const pid_t resume =
+      spawn(with({"scan", "--resume", cut.string()}, sim_flags()), kTmp / "resume.log");
   ASSERT_EQ(wait_exit(resume), 0) << text_of(kTmp / "resume.log");
   EXPECT_NE(text_of(kTmp / "resume.log").find("scan complete: 20/20"), std::string::npos);
   const pid_t uninterrupted = spawn(
@@ -112,7 +115,8 @@ TEST(SimScanResume, CtrlCThenResumeGivesTheUninterruptedFolder) {
 
   // On a complete folder --resume changes nothing.
   const std::string journal = text_of(cut / "journal.jsonl");
-  const pid_t again = spawn(with({"scan", "--resume", cut.string()}, sim_flags()), kTmp / "again.log");
+  const pid_t again =
+      spawn(with({"scan", "--resume", cut.string()}, sim_flags()), kTmp / "again.log");
   ASSERT_EQ(wait_exit(again), 0) << text_of(kTmp / "again.log");
   EXPECT_NE(text_of(kTmp / "again.log").find("nothing to do"), std::string::npos);
   EXPECT_EQ(text_of(cut / "journal.jsonl"), journal);

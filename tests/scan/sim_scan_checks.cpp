@@ -61,8 +61,8 @@ void expect_complete_scan(const fs::path& dir, int images, double tolerance_deg)
     checksums.insert(shot.sha256);
     files.insert(shot.file);
     const double error = angle_error(shot, shots[0].true_deg);
-    EXPECT_LT(std::abs(error), tolerance_deg)
-        << "shot " << i << " commanded " << shot.commanded_deg << "°, true " << shot.true_deg << "°";
+    EXPECT_LT(std::abs(error), tolerance_deg) << "shot " << i << " commanded " << shot.commanded_deg
+                                              << "°, true " << shot.true_deg << "°";
   }
   EXPECT_EQ(checksums.size(), shots.size()) << "two shots share an image";
   EXPECT_EQ(files.size(), shots.size());

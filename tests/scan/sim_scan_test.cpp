@@ -67,7 +67,7 @@ TEST(SimScan, EightyShotsRideOutDamagedBytesUnplugResetAndCameraFailures) {
   o.serial.corrupt = 0.005;
   o.unplug_at_s = {45};  // simulated seconds: connecting takes at most 12.5 (below), homing 12
   o.unplug_for_s = 2;
-  o.reset_after_steps = 3600;   // net motor steps: homing takes about 2400, then 30 a shot
+  o.reset_after_steps = 3600;  // net motor steps: homing takes about 2400, then 30 a shot
   o.camera.server.faults.refuse_rate = 0.02;
   o.camera.server.faults.corrupt_rate = 0.02;
   o.camera.server.faults.timeout_rate = 0.01;

@@ -24,7 +24,8 @@ constexpr double kDegPerHalfStep = 360.0 / 2400;  // default profile: 200 steps,
 // The simulated board and its pty on their own thread, counting the motor's half-steps.
 class FirmwareOnPty {
  public:
-  FirmwareOnPty(const std::string& elf, const std::string& link) : board_(elf), bridge_(board_, link) {
+  FirmwareOnPty(const std::string& elf, const std::string& link)
+      : board_(elf), bridge_(board_, link) {
     board_.on_coils([this](uint64_t cycle, uint8_t coils) {
       std::lock_guard<std::mutex> lock(mutex_);
       steps_.on_coils(cycle, coils);
@@ -86,7 +87,8 @@ TEST(SimavrScan, EightyShotsOnTheRealFirmwareEachAtItsAngle) {
     EXPECT_NE(turntable.connect().find("proto=1"), std::string::npos);
     scanfolder::ScanManifest manifest;
     manifest.images = 80;
-    scanfolder::ScanFolder folder = scanfolder::ScanFolder::create(std::string(dir_template) + "/scan", manifest);
+    scanfolder::ScanFolder folder =
+        scanfolder::ScanFolder::create(std::string(dir_template) + "/scan", manifest);
     const capture::ScanSummary summary = capture::run_capture(folder, turntable, camera, {});
     ASSERT_TRUE(summary.complete);
     ASSERT_EQ(folder.shots().size(), 80u);

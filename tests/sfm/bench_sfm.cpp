@@ -19,10 +19,10 @@
 
 #include <unistd.h>
 
-#include "evaluation/sparse_metrics.h"
-#include "scanfolder/angle_list.h"
 #include "colmap/runner.h"
+#include "evaluation/sparse_metrics.h"
 #include "pipeline/reconstruction.h"
+#include "scanfolder/angle_list.h"
 #include "sfm/masks.h"
 #include "sim_scan_writer.h"
 
@@ -36,8 +36,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 // Plain COLMAP on the folder, with the sparse stage's object masks when `masked` (made before the
 // clock starts); the largest model's figures, or zeros when the mapper built none.
-evaluation::Metrics plain_colmap(const scanfolder::ScanInput& input, const fs::path& ws, bool masked,
-                             double* seconds) {
+evaluation::Metrics plain_colmap(const scanfolder::ScanInput& input, const fs::path& ws,
+                                 bool masked, double* seconds) {
   fs::remove_all(ws);
   fs::create_directories(ws / "mapper");
   const std::string db = (ws / "database.db").string(), images = input.image_dir.string();
@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
     command.out = ws / "ours";
     command.uncalibrated = true;
     scanfolder::ScanInput input = scanfolder::open_input(command.input);
-    if (command.angles) scanfolder::apply_angles(input, scanfolder::read_angle_list(*command.angles));
+    if (command.angles)
+      scanfolder::apply_angles(input, scanfolder::read_angle_list(*command.angles));
     std::cout << "set=" << name << "\nimages=" << input.shots.size() << '\n';
 
     double plain_s = 0, masked_s = 0, ours_s = 0;

@@ -124,7 +124,7 @@ TEST(ColmapRunner, FailedStageNamesItselfAndQuotesTheLog) {
   sfm_test::TempDir dir("sfm-runner-failure");
   std::vector<std::string> progress;
   colmap::ColmapRunner runner(dir.path() / "logs",
-                           [&progress](const std::string& line) { progress.push_back(line); });
+                              [&progress](const std::string& line) { progress.push_back(line); });
   try {
     runner.run("features", "feature_extractor",
                {"--database_path", (dir.path() / "db.db").string(), "--image_path",

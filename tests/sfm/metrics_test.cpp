@@ -142,7 +142,7 @@ TEST(Metrics, JsonFileCarriesEveryFigure) {
 TEST(Metrics, RingPosedModelIsMeasuredOnTheMappersPoses) {
   Synthetic s = synthetic();
   colmap::Model mapper = s.result.model;
-  mapper.images.erase(7);                    // shot 6: posed from its angle only
+  mapper.images.erase(7);                       // shot 6: posed from its angle only
   colmap::Image& turned = mapper.images.at(4);  // shot 3, seen 2° further on than commanded
   const Eigen::Matrix3d turn =
       Eigen::AngleAxisd(2 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -9,16 +9,16 @@
 #include <filesystem>
 #include <vector>
 
-#include "scanfolder/scan_input.h"
 #include "geometry/pose.h"
+#include "scanfolder/scan_input.h"
 #include "sim/scene.h"
 
 namespace sfm_test {
 
 struct SimScan {
-  std::vector<cv::Mat> labels;     // sim::Part per pixel, per shot
-  std::vector<double> angles_deg;  // the platter's true (= commanded) angle per shot
-  std::vector<geometry::Pose> poses;    // platter frame to camera, per shot
+  std::vector<cv::Mat> labels;        // sim::Part per pixel, per shot
+  std::vector<double> angles_deg;     // the platter's true (= commanded) angle per shot
+  std::vector<geometry::Pose> poses;  // platter frame to camera, per shot
   scanfolder::CameraIntrinsics camera;
 };
 

@@ -7,13 +7,13 @@
 #include <set>
 #include <sstream>
 
+#include "geometry/alignment.h"
+#include "geometry/ring_fit.h"
+#include "pipeline/reconstruction.h"
 #include "scanfolder/angle_list.h"
 #include "scanfolder/scan_input.h"
-#include "geometry/alignment.h"
-#include "pipeline/reconstruction.h"
 #include "sfm/pairs.h"
 #include "sfm/sparse_reconstruction.h"
-#include "geometry/ring_fit.h"
 #include "sfm/turntable_calibration.h"
 #include "test_support.h"
 
@@ -108,7 +108,8 @@ TEST(ScanFolder, ReadsManifestJournalAndBackground) {
 
   write_file(root / "journal.jsonl", "{\"index\": 0, \"file\": \"../elsewhere.jpg\"}\n");
   EXPECT_THROW(scanfolder::open_input(root), std::runtime_error);
-  write_file(root / "journal.jsonl", "{\"index\": 0, \"file\": \"images/0009.jpg\", \"commanded_deg\": 0}\n");
+  write_file(root / "journal.jsonl",
+             "{\"index\": 0, \"file\": \"images/0009.jpg\", \"commanded_deg\": 0}\n");
   try {
     scanfolder::open_input(root);
     FAIL() << "a missing image was accepted";
@@ -138,7 +139,8 @@ Eigen::Matrix3d tilt() {
 
 // Poses of a camera on a tilted ring looking at its centre, at -angle about the ring's axis (the
 // object turns by +angle).
-std::vector<geometry::Pose> ring_poses(const std::vector<double>& angles, double radius, double height) {
+std::vector<geometry::Pose> ring_poses(const std::vector<double>& angles, double radius,
+                                       double height) {
   const Eigen::Vector3d offset(0.4, -0.2, 1.0);
   std::vector<geometry::Pose> poses;
   for (double a : angles) {
@@ -150,7 +152,8 @@ std::vector<geometry::Pose> ring_poses(const std::vector<double>& angles, double
     rotation.row(0) = x;
     rotation.row(1) = z.cross(x);
     rotation.row(2) = z;
-    poses.push_back(geometry::Pose::from_center(rotation * tilt().transpose(), tilt() * c + offset));
+    poses.push_back(
+        geometry::Pose::from_center(rotation * tilt().transpose(), tilt() * c + offset));
   }
   return poses;
 }

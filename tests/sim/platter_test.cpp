@@ -5,15 +5,17 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/platter_physics.h"
 #include "sim/platter_history.h"
+#include "sim/platter_physics.h"
 
 namespace {
 
 // Half-step coil patterns IN1..IN4 as an L298N wiring sheet gives them: A+, A+B+, B+, A-B+, ...
 const uint8_t kPattern[8] = {0x1, 0x5, 0x4, 0x6, 0x2, 0xA, 0x8, 0x9};
 
-uint64_t cycles(double s) { return static_cast<uint64_t>(s * sim::kCpuHz); }
+uint64_t cycles(double s) {
+  return static_cast<uint64_t>(s * sim::kCpuHz);
+}
 
 // Times of the steps of a trapezoidal move of n steps from rest, starting at t0.
 std::vector<double> step_times(int n, double max_speed, double accel, double t0) {
@@ -59,7 +61,9 @@ class Drive {
   double t_ = 0.01;
 };
 
-profile::MachineProfile stepper_profile() { return profile::MachineProfile{}; }  // 200 × 2, 6:1
+profile::MachineProfile stepper_profile() {
+  return profile::MachineProfile{};
+}  // 200 × 2, 6:1
 
 double commanded_deg(const sim::Platter& p, const profile::MachineProfile& m) {
   return p.commanded_steps() * 360.0 / m.steps_per_platter_rev();
@@ -87,7 +91,8 @@ TEST(Platter, TooMuchAccelerationLosesSteps) {
   EXPECT_EQ(p.commanded_steps(), 1200);
   EXPECT_NE(p.lost_steps(), 0);
   EXPECT_EQ(p.lost_steps() % 8, 0) << "a stepper loses whole electrical cycles (4 full steps)";
-  EXPECT_GT(std::abs(p.platter_deg() - 180.0), 1.0) << "the true angle drifts from the believed one";
+  EXPECT_GT(std::abs(p.platter_deg() - 180.0), 1.0)
+      << "the true angle drifts from the believed one";
   EXPECT_NEAR(p.platter_deg(), 180.0 - p.lost_steps() * 360.0 / m.steps_per_platter_rev(), 0.2);
 }
 

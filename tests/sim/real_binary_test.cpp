@@ -68,8 +68,8 @@ TEST_F(RealBinaryMode, EstopStopsTheMoveAndIsReported) {
 
 // The chip's EEPROM in a file: a SAVE is there when the simulator starts again.
 TEST_F(RealBinaryMode, EepromSettingsSurviveARestart) {
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("sim-avr-eeprom-" + std::to_string(::getpid()) + ".bin");
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("sim-avr-eeprom-" + std::to_string(::getpid()) + ".bin");
   std::filesystem::remove(file);
   sim::SimOptions o = options();
   o.eeprom_file = file.string();

@@ -76,7 +76,8 @@ class SimProcess {
 
 TEST(SimCommand, ServesThePtyAtItsLinkAndReportsAtExit) {
   const std::string link =
-      (std::filesystem::temp_directory_path() / ("scanhost-sim-" + std::to_string(getpid()))).string();
+      (std::filesystem::temp_directory_path() / ("scanhost-sim-" + std::to_string(getpid())))
+          .string();
   SimProcess sim({"--link", link, "--speed", "4", "--no-camera"});
   ASSERT_EQ(sim.info["link"], link);
   EXPECT_TRUE(serial::is_pseudo_terminal(sim.info["pty"]));
@@ -88,12 +89,14 @@ TEST(SimCommand, ServesThePtyAtItsLinkAndReportsAtExit) {
   }
   EXPECT_EQ(sim.stop(), 0);
   EXPECT_NE(sim.rest.find("stats time_s="), std::string::npos) << sim.rest;
-  EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(link))) << "link removed at exit";
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(link)))
+      << "link removed at exit";
 }
 
 // A SIGTERM right after start-up ends it cleanly, with its camera (it once hung in join()).
 TEST(SimCommand, StartsTheCameraServer) {
-  SimProcess sim({"--speed", "2", "--camera-port", "0", "--object", "vase", "--width", "320", "--height", "240"});
+  SimProcess sim({"--speed", "2", "--camera-port", "0", "--object", "vase", "--width", "320",
+                  "--height", "240"});
   const std::string camera = sim.info["camera"];
   ASSERT_NE(camera.find("127.0.0.1:"), std::string::npos) << "camera line: " << camera;
   EXPECT_GT(std::stoi(camera.substr(camera.find(':') + 1)), 0);
@@ -104,9 +107,11 @@ TEST(SimCommand, StartsTheCameraServer) {
 // alarm 1; --eeprom leaves the chip's 1024-byte image behind.
 TEST(SimCommand, EstopAtAndEepromFlags) {
   const std::string eeprom =
-      (std::filesystem::temp_directory_path() / ("scanhost-sim-eeprom-" + std::to_string(getpid()))).string();
+      (std::filesystem::temp_directory_path() / ("scanhost-sim-eeprom-" + std::to_string(getpid())))
+          .string();
   std::filesystem::remove(eeprom);
-  SimProcess sim({"--speed", "4", "--no-camera", "--estop-at", "0.5", "--estop-for", "-1", "--eeprom", eeprom});
+  SimProcess sim({"--speed", "4", "--no-camera", "--estop-at", "0.5", "--estop-for", "-1",
+                  "--eeprom", eeprom});
   {
     auto port = serial::open_port(sim.info["pty"], 115200);
     board::BoardClient client(*port);

@@ -79,7 +79,8 @@ TEST(Simulator, AnUndersizedMotorLosesStepsAndTheTrueAngleDrifts) {
   EXPECT_NEAR(believed, 180.0, 0.2) << "the firmware thinks it got there";
   const sim::SimStats s = simulator.stats();
   EXPECT_NE(s.lost_steps, 0);
-  EXPECT_GT(std::abs(s.platter_deg - 180.0), 1.0) << "but the platter truly is at " << s.platter_deg;
+  EXPECT_GT(std::abs(s.platter_deg - 180.0), 1.0)
+      << "but the platter truly is at " << s.platter_deg;
 }
 
 TEST(Simulator, SerialFaultsHappenAtTheirRates) {
@@ -131,7 +132,8 @@ TEST(Simulator, TheHostRidesOutDamagedBytes) {
       EXPECT_EQ(client.command("INFO").get("proto"), "1");
     } catch (const std::exception& e) {
       const sim::SimStats s = simulator.stats();
-      FAIL() << e.what() << " after " << i << " commands; resets " << s.resets << ", damaged lines: " << damaged;
+      FAIL() << e.what() << " after " << i << " commands; resets " << s.resets
+             << ", damaged lines: " << damaged;
     }
   }
   EXPECT_GT(client.retransmissions(), 0) << "the damage reached the host's retry logic";
@@ -226,7 +228,8 @@ TEST(Simulator, ScheduledEstopPressesAndReleasesTheButton) {
   EXPECT_EQ(alarm.get_int("code"), 1) << alarm.raw;
   EXPECT_GE(simulator.stats().time_s, 1.0);
   const auto deadline = std::chrono::steady_clock::now() + 5s;
-  while (simulator.stats().estop && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
+  while (simulator.stats().estop && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
   EXPECT_FALSE(simulator.stats().estop) << "released after 0.5 s";
   std::this_thread::sleep_for(100ms);
   EXPECT_EQ(host.client.command("CLEAR").word, "ok");
@@ -276,7 +279,8 @@ TEST(Simulator, EachClientThatOpensThePortGetsABootBanner) {
         if (reset_on_open) {
           EXPECT_EQ(host.client.wait_for_boot(5000).word, "@boot") << "client " << client;
         } else {
-          EXPECT_THROW(host.client.wait_for_boot(1000), board::ProtocolError) << "client " << client;
+          EXPECT_THROW(host.client.wait_for_boot(1000), board::ProtocolError)
+              << "client " << client;
         }
         EXPECT_EQ(host.client.command("INFO").get("proto"), "1");
       }

@@ -12,8 +12,8 @@
 
 #include "board/board_client.h"
 #include "board_fixture.h"
-#include "simavr/pty_bridge.h"
 #include "serial/pty_port.h"
+#include "simavr/pty_bridge.h"
 
 namespace simavr_test {
 namespace {

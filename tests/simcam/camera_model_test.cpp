@@ -129,7 +129,8 @@ TEST(CameraModel, WrittenGroundTruthProjectsToTheRenderedPixelsWithinATenthOfAPi
     const nlohmann::json& k = gt["camera"];
     ASSERT_EQ(k["model"], "PINHOLE");
     const double fx = k["fx"], fy = k["fy"], cx = k["cx"], cy = k["cy"];
-    const Eigen::Isometry3d camera_from_platter = sim::isometry_from_json(gt["camera_from_platter"]);
+    const Eigen::Isometry3d camera_from_platter =
+        sim::isometry_from_json(gt["camera_from_platter"]);
     const auto project = [&](const Eigen::Vector3f& x) {
       const Eigen::Vector3d q = camera_from_platter * x.cast<double>();
       return Eigen::Vector2d(fx * q.x() / q.z() + cx, fy * q.y() / q.z() + cy);

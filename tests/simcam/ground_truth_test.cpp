@@ -77,7 +77,8 @@ TEST(GroundTruth, StoresACapturesRecordAndMaskInTheScanFolder) {
     metadata[k] = v.is_string() ? v.get<std::string>() : v.dump();
   sim::store_ground_truth(dir / "groundtruth", "0001", metadata);
 
-  const nlohmann::json j = scanfolder::read_capture_truth(dir / "groundtruth" / "cameras" / "0001.json");
+  const nlohmann::json j =
+      scanfolder::read_capture_truth(dir / "groundtruth" / "cameras" / "0001.json");
   EXPECT_NEAR(j["platter_angle_deg"].get<double>(), 30, 1e-9);
   const cv::Mat mask =
       cv::imread((dir / "groundtruth" / "masks" / "0001.png").string(), cv::IMREAD_UNCHANGED);

@@ -190,7 +190,8 @@ TEST(RenderScene, LightingIsLambertianFromALightFixedInTheWorld) {
     const sim::RenderImage r = sim::render(scene, cam, c.angle);
     const Eigen::Vector3f n = (sim::world_from_platter(c.angle).linear().cast<float>() * c.normal);
     const double expected =
-        255 * (scene.light.ambient + scene.light.diffuse * std::max(0.0f, n.dot(scene.light.to_light)));
+        255 *
+        (scene.light.ambient + scene.light.diffuse * std::max(0.0f, n.dot(scene.light.to_light)));
     const cv::Scalar got = colour_at(r, cam, c.angle, centre.cast<double>());
     for (int ch = 0; ch < 3; ++ch) {
       EXPECT_NEAR(got[ch], expected, 1.0) << "normal " << c.normal.transpose() << " at " << c.angle;

@@ -23,7 +23,8 @@ std::string milli(double value) {
 }
 
 void print_fields(const board::BoardLine& line, std::ostream& out) {
-  for (const auto& [key, value] : line.fields) out << key << (value.empty() ? "" : "=" + value) << "\n";
+  for (const auto& [key, value] : line.fields)
+    out << key << (value.empty() ? "" : "=" + value) << "\n";
 }
 
 const char* kUsage =
@@ -37,17 +38,21 @@ int run_board(const BoardRequest& request, std::unique_ptr<capture::Link> link, 
   const std::vector<std::string>& a = request.action;
   const std::string verb = a.empty() ? "" : a[0];
   double number = 0;
-  const bool plain = (verb == "info" || verb == "status" || verb == "home" || verb == "stop") && a.size() == 1;
-  const bool numeric = (verb == "move" || verb == "spin") && a.size() == 2 && parse_number(a[1], &number);
+  const bool plain =
+      (verb == "info" || verb == "status" || verb == "home" || verb == "stop") && a.size() == 1;
+  const bool numeric =
+      (verb == "move" || verb == "spin") && a.size() == 2 && parse_number(a[1], &number);
   const bool get = verb == "config" && (a.size() == 2 || a.size() == 3) && a[1] == "get";
   const bool set = verb == "config" && a.size() == 4 && a[1] == "set";
   if (!plain && !numeric && !get && !set) {
-    err << "scanhost board: " << (a.empty() ? "an action is required" : "bad action") << "\n" << kUsage << "\n";
+    err << "scanhost board: " << (a.empty() ? "an action is required" : "bad action") << "\n"
+        << kUsage << "\n";
     return 2;
   }
   try {
     if (!link) {
-      link = capture::make_serial_link(capture::choose_port(request.port, serial::list_ports()), request.baud);
+      link = capture::make_serial_link(capture::choose_port(request.port, serial::list_ports()),
+                                       request.baud);
     }
     capture::TurntableOptions options;
     options.boot_timeout_ms = request.boot_timeout_ms;
@@ -77,13 +82,17 @@ int run_board(const BoardRequest& request, std::unique_ptr<capture::Link> link, 
 void add_board_command(CLI::App& app, int* exit_code) {
   auto request = std::make_shared<BoardRequest>();
   CLI::App* sub = app.add_subcommand(
-      "board", "Talk to the board by hand: info, status, home, move DEG, spin RPM, stop, config get|set");
-  sub->add_option("action", request->action, "info | status | home | move DEG | spin RPM | stop | "
-                                             "config get [KEY] | config set KEY VALUE");
+      "board",
+      "Talk to the board by hand: info, status, home, move DEG, spin RPM, stop, config get|set");
+  sub->add_option("action", request->action,
+                  "info | status | home | move DEG | spin RPM | stop | "
+                  "config get [KEY] | config set KEY VALUE");
   sub->add_option("--port", request->port, "Serial port, or auto (default): the one board found");
   sub->add_option("--baud", request->baud, "Serial speed (default 115200)");
-  sub->add_option("--boot-timeout-ms", request->boot_timeout_ms, "Wait for the boot banner (default 3000)");
-  sub->callback([request, exit_code] { *exit_code = run_board(*request, nullptr, std::cout, std::cerr); });
+  sub->add_option("--boot-timeout-ms", request->boot_timeout_ms,
+                  "Wait for the boot banner (default 3000)");
+  sub->callback(
+      [request, exit_code] { *exit_code = run_board(*request, nullptr, std::cout, std::cerr); });
 }
 
 }  // namespace app

@@ -6,9 +6,9 @@
 
 #include "app/board_command.h"
 #include "app/ports_command.h"
+#include "app/reconstruct_command.h"
 #include "app/scan_command.h"
 #include "app/selfcheck.h"
-#include "app/reconstruct_command.h"
 #include "app/sim_command.h"
 
 int main(int argc, char** argv) {
@@ -17,9 +17,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
 
-  app.add_subcommand("selfcheck", "Report which parts and external tools are present")->callback([&] {
-    exit_code = app::print_selfcheck(app::run_selfcheck(), std::cout);
-  });
+  app.add_subcommand("selfcheck", "Report which parts and external tools are present")
+      ->callback([&] { exit_code = app::print_selfcheck(app::run_selfcheck(), std::cout); });
   app::add_scan_command(app, &exit_code);
   app::add_sim_command(app, &exit_code);
   app::add_ports_command(app, &exit_code);

@@ -34,7 +34,8 @@ int print_ports() {
 }  // namespace
 
 void add_ports_command(CLI::App& app, int* exit_code) {
-  app.add_subcommand("ports", "List serial ports with USB VID:PID, product and serial; mark likely boards")
+  app.add_subcommand("ports",
+                     "List serial ports with USB VID:PID, product and serial; mark likely boards")
       ->callback([exit_code] {
         try {
           *exit_code = print_ports();

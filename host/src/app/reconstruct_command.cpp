@@ -37,9 +37,9 @@ struct PathOptions {
 void add_reconstruct_command(CLI::App& app, int* exit_code) {
   auto command = std::make_shared<pipeline::ReconstructCommand>();
   auto paths = std::make_shared<PathOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "reconstruct",
-      "Build the cleaned, coloured point cloud from a scan folder (sparse model, dense cloud, metrics)");
+  CLI::App* sub = app.add_subcommand("reconstruct",
+                                     "Build the cleaned, coloured point cloud from a scan folder "
+                                     "(sparse model, dense cloud, metrics)");
   sub->add_option("dir", command->input, "Scan folder, or a plain folder of images")
       ->required()
       ->check(CLI::ExistingDirectory);

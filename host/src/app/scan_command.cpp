@@ -15,16 +15,18 @@
 #include "capture/port_choice.h"
 #include "capture/progress.h"
 #include "capture/scan_loop.h"
-#include "scanfolder/scan_writer.h"
-#include "profile/machine_profile.h"
 #include "pipeline/reconstruction.h"
+#include "profile/machine_profile.h"
+#include "scanfolder/scan_writer.h"
 
 namespace app {
 namespace {
 namespace fs = std::filesystem;
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop = true; }
+extern "C" void on_stop_signal(int) {
+  g_stop = true;
+}
 
 // SIGINT and SIGTERM set g_stop while a scan runs; the previous handlers come back after it.
 class StopSignals {
@@ -85,7 +87,8 @@ void start_log(const fs::path& dir) {
   spdlog::set_default_logger(logger);
 }
 
-// Until the scan folder exists: warnings and worse on the terminal. Also restores that after a scan.
+// Until the scan folder exists: warnings and worse on the terminal. Also restores that after a
+// scan.
 void console_log() {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   auto logger = std::make_shared<spdlog::logger>("scanhost", console);
@@ -99,13 +102,17 @@ struct ConsoleLogAfter {
 
 void print_summary(const capture::ScanSummary& s, const scanfolder::ScanFolder& folder,
                    const capture::Turntable& turntable, std::ostream& out) {
-  out << (s.complete ? "scan complete: " : s.interrupted ? "scan interrupted: " : "scan stopped: ")
-      << folder.next_index() << "/" << folder.manifest().images << " shots in " << folder.dir().string()
-      << "\n  this run: " << s.taken << " shots, " << s.reshoots << " re-shoots, " << s.seconds
-      << " s; largest angle error " << s.max_angle_error_deg << "°\n  board: "
-      << turntable.retransmissions() << " retransmissions, " << turntable.reconnects()
-      << " reconnects, " << turntable.firmware_resets() << " firmware resets\n";
-  if (!s.complete) out << "  continue with: scanhost scan --resume " << folder.dir().string() << "\n";
+  out << (s.complete      ? "scan complete: "
+          : s.interrupted ? "scan interrupted: "
+                          : "scan stopped: ")
+      << folder.next_index() << "/" << folder.manifest().images << " shots in "
+      << folder.dir().string() << "\n  this run: " << s.taken << " shots, " << s.reshoots
+      << " re-shoots, " << s.seconds << " s; largest angle error " << s.max_angle_error_deg
+      << "°\n  board: " << turntable.retransmissions() << " retransmissions, "
+      << turntable.reconnects() << " reconnects, " << turntable.firmware_resets()
+      << " firmware resets\n";
+  if (!s.complete)
+    out << "  continue with: scanhost scan --resume " << folder.dir().string() << "\n";
 }
 
 }  // namespace
@@ -153,8 +160,9 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
   StopSignals signals;
   console_log();
   const ConsoleLogAfter restore_log;
-  const std::function<bool()> stop =
-      parts.stop_requested ? parts.stop_requested : std::function<bool()>([] { return g_stop.load(); });
+  const std::function<bool()> stop = parts.stop_requested
+                                         ? parts.stop_requested
+                                         : std::function<bool()>([] { return g_stop.load(); });
   std::optional<scanfolder::ScanFolder> folder;
   std::unique_ptr<SimulatedScanner> simulator;  // outlives the turntable and camera that use it
   try {
@@ -171,16 +179,19 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
         return 2;
       }
       if (folder->complete()) {
-        out << request.resume << " is complete (" << folder->next_index() << " shots): nothing to do\n";
+        out << request.resume << " is complete (" << folder->next_index()
+            << " shots): nothing to do\n";
         return 0;
       }
     }
     if (!parts.camera) parts.camera = capture::open_camera(c.camera);
     if (!parts.link) {
-      parts.link = capture::make_serial_link(capture::choose_port(c.port, serial::list_ports()), c.baud);
+      parts.link =
+          capture::make_serial_link(capture::choose_port(c.port, serial::list_ports()), c.baud);
     }
     capture::TurntableOptions table_options;
-    table_options.boot_timeout_ms = parts.boot_timeout_ms >= 0 ? parts.boot_timeout_ms : c.motion.boot_timeout_ms;
+    table_options.boot_timeout_ms =
+        parts.boot_timeout_ms >= 0 ? parts.boot_timeout_ms : c.motion.boot_timeout_ms;
     table_options.move_timeout_ms = c.motion.move_timeout_ms;
     table_options.tolerance_deg = c.motion.position_tolerance_deg;
     table_options.stop_requested = stop;
@@ -196,19 +207,20 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
       manifest.board = identity;
       manifest.profile = profile_json(machine, c.profile);
       manifest.created = scanfolder::utc_timestamp(std::chrono::system_clock::now());
-      folder = scanfolder::ScanFolder::create(request.out.empty() ? dated_folder() : fs::path(request.out),
-                                           manifest);
+      folder = scanfolder::ScanFolder::create(
+          request.out.empty() ? dated_folder() : fs::path(request.out), manifest);
     }
     start_log(folder->dir());
     if (simulator) simulator->write_object_mesh(folder->dir() / "groundtruth");
-    spdlog::info("scan {} with {} on {}, board {}", folder->dir().string(), parts.camera->describe(),
-                 turntable.command("STATUS").raw, identity);
+    spdlog::info("scan {} with {} on {}, board {}", folder->dir().string(),
+                 parts.camera->describe(), turntable.command("STATUS").raw, identity);
 
     capture::Progress progress(err, folder->manifest().images, isatty(STDERR_FILENO) != 0);
     capture::ScanOptions options;
     options.settle_ms = c.motion.settle_ms;
     options.reshoots = c.shots.reshoots;
-    options.checks = {c.shots.min_sharpness_ratio, c.shots.min_level, c.shots.max_level, c.shots.max_clipped};
+    options.checks = {c.shots.min_sharpness_ratio, c.shots.min_level, c.shots.max_level,
+                      c.shots.max_clipped};
     options.spin_rpm = c.motion.spin_rpm;
     options.home = c.motion.home;
     options.stop_requested = stop;
@@ -220,14 +232,16 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
       }
       progress.update(f.next_index(), ++taken, f.shots().back().commanded_deg, seconds);
     };
-    const capture::ScanSummary summary = capture::run_capture(*folder, turntable, *parts.camera, options);
+    const capture::ScanSummary summary =
+        capture::run_capture(*folder, turntable, *parts.camera, options);
     progress.finish();
     print_summary(summary, *folder, turntable, out);
     if (simulator) {
       out << "  " << simulator->fault_summary() << "\n";
       spdlog::info("{}", simulator->fault_summary());
     }
-    spdlog::info("{} of {} shots, {} re-shoots", folder->next_index(), folder->manifest().images, summary.reshoots);
+    spdlog::info("{} of {} shots, {} re-shoots", folder->next_index(), folder->manifest().images,
+                 summary.reshoots);
     if (summary.interrupted) return 130;
   } catch (const config::ConfigError& e) {
     err << "scanhost scan: " << e.what() << "\n";
@@ -253,7 +267,8 @@ namespace app {
 
 void add_scan_command(CLI::App& app, int* exit_code) {
   auto r = std::make_shared<ScanRequest>();
-  CLI::App* sub = app.add_subcommand("scan", "Capture evenly spaced images of the object on the turntable");
+  CLI::App* sub =
+      app.add_subcommand("scan", "Capture evenly spaced images of the object on the turntable");
   sub->add_option("--config", r->config_file, "Scan configuration (TOML); flags override it")
       ->check(CLI::ExistingFile);
   sub->add_option("--images,-n", r->images, "Number of evenly spaced shots over 360° (default 80)");
@@ -268,22 +283,28 @@ void add_scan_command(CLI::App& app, int* exit_code) {
   sub->add_option("--profile", r->profile, "Machine profile (TOML)");
   sub->add_option("--start-deg", r->start_deg, "Angle of the first shot (default 0)");
   sub->add_option("--direction", r->direction, "ccw (default) or cw, seen from above");
-  sub->add_option("--mode", r->mode, "step (default): stop at each angle; continuous: spin and shoot on @pos");
+  sub->add_option("--mode", r->mode,
+                  "step (default): stop at each angle; continuous: spin and shoot on @pos");
   sub->add_option("--spin-rpm", r->spin_rpm, "Platter speed in continuous mode (default 1)");
   sub->add_flag("--home", r->home, "Seek the home switch before the first shot");
   sub->add_option("--settle-ms", r->settle_ms, "Extra wait after the board's @done (default 0)");
   sub->add_option("--reshoots", r->reshoots, "Re-shoots of a failed or rejected shot (default 3)");
   sub->add_option("--camera", r->camera, "network (default), opencv, gphoto2, gpio or folder");
   sub->add_option("--camera-address", r->camera_address, "network camera host:port");
-  sub->add_option("--camera-source", r->camera_source, "opencv: device (0, /dev/video0), stream URL or file");
-  sub->add_option("--camera-folder", r->camera_folder, "folder: images to import; gpio: pickup folder");
+  sub->add_option("--camera-source", r->camera_source,
+                  "opencv: device (0, /dev/video0), stream URL or file");
+  sub->add_option("--camera-folder", r->camera_folder,
+                  "folder: images to import; gpio: pickup folder");
   sub->add_option("--gpio-chip", r->gpio_chip, "gpio: chip (default gpiochip0)");
   sub->add_option("--gpio-line", r->gpio_line, "gpio: line offset (default 17)");
   sub->add_option("--pulse-ms", r->pulse_ms, "gpio: shutter pulse (default 100)");
   sub->add_flag("--active-low", r->active_low, "gpio: the shutter line is active low");
-  sub->add_flag("--keep-on-card", r->keep_on_card, "gphoto2: leave each shot on the memory card too");
-  sub->add_option("--camera-timeout-ms", r->camera_timeout_ms, "One capture's time limit (default 15000)");
-  sub->add_flag("--no-reconstruct", r->no_reconstruct, "Capture only; run `scanhost reconstruct` later");
+  sub->add_flag("--keep-on-card", r->keep_on_card,
+                "gphoto2: leave each shot on the memory card too");
+  sub->add_option("--camera-timeout-ms", r->camera_timeout_ms,
+                  "One capture's time limit (default 15000)");
+  sub->add_flag("--no-reconstruct", r->no_reconstruct,
+                "Capture only; run `scanhost reconstruct` later");
   sub->callback([r, exit_code] { *exit_code = run_scan(*r, ScanParts{}, std::cout, std::cerr); });
 }
 

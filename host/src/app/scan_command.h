@@ -18,14 +18,14 @@ namespace app {
 
 // What the command line gave, before it is merged with the config file.
 struct ScanRequest {
-  std::string config_file;  // --config
-  std::string out;          // --out; empty: a new dated folder
-  std::string resume;       // --resume DIR
-  bool sim = false;         // --sim
+  std::string config_file;   // --config
+  std::string out;           // --out; empty: a new dated folder
+  std::string resume;        // --resume DIR
+  bool sim = false;          // --sim
   SimulatorFlags sim_flags;  // --sim-*
   // Overrides of config keys, set only when their flag was given.
-  std::optional<std::string> profile, port, direction, mode, camera, camera_address,
-      camera_source, camera_folder, gpio_chip;
+  std::optional<std::string> profile, port, direction, mode, camera, camera_address, camera_source,
+      camera_folder, gpio_chip;
   std::optional<int> images, baud, settle_ms, reshoots, gpio_line, pulse_ms, camera_timeout_ms;
   std::optional<double> start_deg, spin_rpm;
   bool home = false;
@@ -38,7 +38,7 @@ struct ScanRequest {
 struct ScanParts {
   std::unique_ptr<capture::Link> link;
   std::unique_ptr<camera::Camera> camera;
-  int boot_timeout_ms = -1;  // -1: from the configuration
+  int boot_timeout_ms = -1;              // -1: from the configuration
   std::function<bool()> stop_requested;  // default: Ctrl-C (SIGINT) or SIGTERM
 };
 

@@ -36,16 +36,18 @@ class RecordingCamera : public camera::Camera {
 
 }  // namespace
 
-SimulatedScanner::SimulatedScanner(const profile::MachineProfile& profile, const SimulatorFlags& flags)
+SimulatedScanner::SimulatedScanner(const profile::MachineProfile& profile,
+                                   const SimulatorFlags& flags)
     : last_metadata_(std::make_shared<std::map<std::string, std::string>>()) {
   SimulatorFlags placed = flags;
   placed.options.profile = profile;
   sim::SimOptions o = simulator_options(placed);
   char dir[] = "/tmp/scanhost-sim-XXXXXX";
-  if (::mkdtemp(dir) == nullptr) throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
+  if (::mkdtemp(dir) == nullptr)
+    throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
   link_dir_ = dir;
   o.link = (link_dir_ / "tty").string();  // a replugged pty is another /dev/pts/N: the link follows
-  o.camera.server.port = 0;  // any free port: never a phone's, never another scan's
+  o.camera.server.port = 0;               // any free port: never a phone's, never another scan's
   o.camera.enabled = true;
   try {
     simulator_ = std::make_unique<sim::Simulator>(o);
@@ -64,7 +66,9 @@ SimulatedScanner::~SimulatedScanner() {
   std::filesystem::remove_all(link_dir_, ignored);
 }
 
-std::string SimulatedScanner::port() const { return simulator_->link(); }
+std::string SimulatedScanner::port() const {
+  return simulator_->link();
+}
 
 std::unique_ptr<camera::Camera> SimulatedScanner::camera(int reply_timeout_ms) {
   camera::NetworkCameraOptions options;
@@ -89,8 +93,8 @@ std::string SimulatedScanner::fault_summary() const {
   const sim::CameraServerCounts c = simulator_->camera_counts();
   std::ostringstream text;
   const auto wire = [&](const char* name, const sim::SerialFaultCounts& w) {
-    text << " " << name << " bytes=" << w.bytes << " dropped=" << w.dropped << " corrupted=" << w.corrupted
-         << " duplicated=" << w.duplicated;
+    text << " " << name << " bytes=" << w.bytes << " dropped=" << w.dropped
+         << " corrupted=" << w.corrupted << " duplicated=" << w.duplicated;
   };
   text << "simulator:";
   wire("to_board", s.to_board);

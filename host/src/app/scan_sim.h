@@ -34,7 +34,8 @@ class SimulatedScanner {
   // groundtruth/object.ply: the object's mesh in the platter frame.
   void write_object_mesh(const std::filesystem::path& groundtruth_dir) const;
   // groundtruth/cameras/<stem>.json and masks/<stem>.png of the camera's last frame.
-  void store_last_capture(const std::filesystem::path& groundtruth_dir, const std::string& stem) const;
+  void store_last_capture(const std::filesystem::path& groundtruth_dir,
+                          const std::string& stem) const;
   // What the simulator did: its faults as counted ("simulator: to_board dropped=... resets=...").
   std::string fault_summary() const;
 

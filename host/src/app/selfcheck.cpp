@@ -20,7 +20,8 @@ std::string version_line(const std::vector<std::string>& argv, const std::string
     size_t end = result->output.find('\n', start);
     if (end == std::string::npos) end = result->output.size();
     const std::string line = result->output.substr(start, end - start);
-    if (line.find(marker) != std::string::npos) return line.substr(0, line.find_last_not_of(" \r\t") + 1);
+    if (line.find(marker) != std::string::npos)
+      return line.substr(0, line.find_last_not_of(" \r\t") + 1);
     start = end + 1;
   }
   return {};
@@ -68,17 +69,20 @@ CheckItem serial_ports_item() {
 
 std::vector<CheckItem> run_selfcheck() {
   const std::filesystem::path shared = std::filesystem::path(SCANNER_DATA_DIR).lexically_normal();
-  const std::filesystem::path own = std::filesystem::path(SCANNER_PROJECT_DATA_DIR).lexically_normal();
+  const std::filesystem::path own =
+      std::filesystem::path(SCANNER_PROJECT_DATA_DIR).lexically_normal();
   return {
-      {"protocol", true, true, "v" + std::to_string(proto::kProtocolVersion) + " at " +
-                                   std::to_string(proto::kBaudRate) + " baud"},
+      {"protocol", true, true,
+       "v" + std::to_string(proto::kProtocolVersion) + " at " + std::to_string(proto::kBaudRate) +
+           " baud"},
       program_item("colmap", true, "colmap", {"colmap", "help"}, "COLMAP"),
       program_item("avr-g++", false, "gcc-avr", {"avr-g++", "--version"}, "avr-g++"),
       program_item("avrdude", false, "avrdude", {}, ""),
       program_item("simavr", false, "simavr", {}, ""),
       path_item("firmware image", SCANNER_FIRMWARE_HEX, false, "build with avr-gcc installed"),
       path_item("bunny mesh", own / "meshes/bunny.ply", false,
-                "the repository's data/ (the simulator falls back to the vase)", "in the repository"),
+                "the repository's data/ (the simulator falls back to the vase)",
+                "in the repository"),
       path_item("middlebury data", shared / "middlebury/templeSparseRing", false,
                 "only tests use it: put it in ../shared/data or set -DSCANNER_DATA_DIR",
                 "outside the repository (SCANNER_DATA_DIR)"),

@@ -22,7 +22,9 @@ namespace {
 
 volatile std::sig_atomic_t interrupted = 0;
 
-void on_signal(int) { interrupted = 1; }
+void on_signal(int) {
+  interrupted = 1;
+}
 
 struct SimFlags {
   SimulatorFlags simulator;
@@ -38,8 +40,10 @@ void print_stats(const SimStats& s, std::ostream& out) {
       << " commanded_steps=" << s.commanded_steps << " lost_steps=" << s.lost_steps
       << " injected_lost_steps=" << s.injected_lost_steps << " resets=" << s.resets
       << " unplugs=" << s.unplugs << " to_board_bytes=" << s.to_board.bytes
-      << " to_board_dropped=" << s.to_board.dropped << " to_board_corrupted=" << s.to_board.corrupted
-      << " to_board_duplicated=" << s.to_board.duplicated << " from_board_bytes=" << s.from_board.bytes
+      << " to_board_dropped=" << s.to_board.dropped
+      << " to_board_corrupted=" << s.to_board.corrupted
+      << " to_board_duplicated=" << s.to_board.duplicated
+      << " from_board_bytes=" << s.from_board.bytes
       << " from_board_dropped=" << s.from_board.dropped
       << " from_board_corrupted=" << s.from_board.corrupted
       << " from_board_duplicated=" << s.from_board.duplicated << " stalled=" << s.stalled
@@ -62,10 +66,12 @@ int run_sim(SimFlags& flags, CLI::App& sub) {
       std::cout << "camera " << options.camera.server.bind_address << ":" << simulator.camera_port()
                 << "\n";
     }
-    std::cout << "mode " << (options.firmware_elf.empty() ? "host-core" : "firmware " + options.firmware_elf)
+    std::cout << "mode "
+              << (options.firmware_elf.empty() ? "host-core" : "firmware " + options.firmware_elf)
               << " speed " << options.speedup << std::endl;
     simulator.start();
-    while (interrupted == 0 && (flags.duration_s <= 0 || simulator.stats().time_s < flags.duration_s)) {
+    while (interrupted == 0 &&
+           (flags.duration_s <= 0 || simulator.stats().time_s < flags.duration_s)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     simulator.stop();
@@ -87,50 +93,71 @@ int run_sim(SimFlags& flags, CLI::App& sub) {
 void add_sim_command(CLI::App& app, int* exit_code) {
   auto flags = std::make_shared<SimFlags>();
   SimOptions& o = flags->simulator.options;
-  CLI::App* sub = app.add_subcommand("sim", "Run the virtual turntable and camera behind a pseudo-terminal");
-  sub->add_option("--profile", flags->profile_path, "Machine profile (TOML)")->check(CLI::ExistingFile);
-  sub->add_option("--link", o.link, "Also make this symbolic link to the pty (moved on each replug)");
-  sub->add_option("--duration", flags->duration_s, "Stop after this many simulated seconds (default: on Ctrl-C)");
+  CLI::App* sub =
+      app.add_subcommand("sim", "Run the virtual turntable and camera behind a pseudo-terminal");
+  sub->add_option("--profile", flags->profile_path, "Machine profile (TOML)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--link", o.link,
+                  "Also make this symbolic link to the pty (moved on each replug)");
+  sub->add_option("--duration", flags->duration_s,
+                  "Stop after this many simulated seconds (default: on Ctrl-C)");
   sub->add_option("--pot", o.pot, "Potentiometer on A0, 0..1023")->check(CLI::Range(0, 1023));
   sub->add_option("--eeprom", o.eeprom_file,
-                  "The chip's EEPROM image (1024 bytes): loaded at start if it exists, written on change and at exit");
+                  "The chip's EEPROM image (1024 bytes): loaded at start if it exists, written on "
+                  "change and at exit");
   sub->add_flag("!--no-reset-on-open", o.reset_on_open,
                 "Opening the pty does not reset the board (as a UNO with its auto-reset cut)");
   auto* faults = "Faults";
   add_simulator_flags(*sub, flags->simulator, "", faults);
-  sub->add_option("--estop-at", o.estop_at_s, "Simulated seconds at which the e-stop button is pressed")
+  sub->add_option("--estop-at", o.estop_at_s,
+                  "Simulated seconds at which the e-stop button is pressed")
       ->group(faults);
-  sub->add_option("--estop-for", o.estop_for_s, "Seconds each e-stop press lasts (negative: for good)")
+  sub->add_option("--estop-for", o.estop_for_s,
+                  "Seconds each e-stop press lasts (negative: for good)")
       ->group(faults);
   sub->add_option("--lose-steps", o.mechanical.lose_step_rate,
                   "Per step: the rotor slips back one electrical cycle (4 full steps)")
-      ->check(CLI::Range(0.0, 1.0))->group(faults);
-  sub->add_option("--stall-at", flags->stall_deg, "The platter jams on reaching this angle (degrees)")
+      ->check(CLI::Range(0.0, 1.0))
       ->group(faults);
-  sub->add_option("--stall-for", o.mechanical.stall_for_s, "Seconds the jam lasts (default: for good)")
-      ->check(CLI::NonNegativeNumber)->group(faults);
+  sub->add_option("--stall-at", flags->stall_deg,
+                  "The platter jams on reaching this angle (degrees)")
+      ->group(faults);
+  sub->add_option("--stall-for", o.mechanical.stall_for_s,
+                  "Seconds the jam lasts (default: for good)")
+      ->check(CLI::NonNegativeNumber)
+      ->group(faults);
   auto* camera = "Virtual camera";
   SimCameraOptions& c = o.camera;
   sub->add_flag("--no-camera", flags->no_camera, "Run without the virtual camera")->group(camera);
   sub->add_option("--camera-port", c.server.port, "TCP port of the camera server (0: any free one)")
       ->group(camera);
-  sub->add_option("--camera-bind", c.server.bind_address, "Address the camera server binds to")->group(camera);
+  sub->add_option("--camera-bind", c.server.bind_address, "Address the camera server binds to")
+      ->group(camera);
   sub->add_option("--camera-token", c.server.token, "Shared token the camera's clients must send")
       ->group(camera);
-  sub->add_option("--focal", c.settings.focal_px, "Focal length, pixels at the profile's image size")
-      ->check(CLI::PositiveNumber)->group(camera);
-  sub->add_option("--latency", c.settings.exposure.latency_s, "Trigger-to-exposure latency, seconds")
-      ->check(CLI::NonNegativeNumber)->group(camera);
+  sub->add_option("--focal", c.settings.focal_px,
+                  "Focal length, pixels at the profile's image size")
+      ->check(CLI::PositiveNumber)
+      ->group(camera);
+  sub->add_option("--latency", c.settings.exposure.latency_s,
+                  "Trigger-to-exposure latency, seconds")
+      ->check(CLI::NonNegativeNumber)
+      ->group(camera);
   sub->add_option("--exposure", c.settings.exposure.exposure_s, "Exposure time, seconds")
-      ->check(CLI::PositiveNumber)->group(camera);
+      ->check(CLI::PositiveNumber)
+      ->group(camera);
   auto* mechanics = "Mechanics";
   sub->add_option("--backlash", o.platter.backlash_deg, "Gear backlash, platter degrees")
-      ->check(CLI::NonNegativeNumber)->group(mechanics);
-  sub->add_option("--home-deg", o.platter.home_deg, "Platter angle of the home switch")->group(mechanics);
+      ->check(CLI::NonNegativeNumber)
+      ->group(mechanics);
+  sub->add_option("--home-deg", o.platter.home_deg, "Platter angle of the home switch")
+      ->group(mechanics);
   sub->add_option("--holding-torque", o.platter.holding_torque_nm, "Stepper holding torque, N·m")
-      ->check(CLI::PositiveNumber)->group(mechanics);
+      ->check(CLI::PositiveNumber)
+      ->group(mechanics);
   sub->add_option("--platter-inertia", o.platter.platter_inertia_kgm2, "Platter and object, kg·m²")
-      ->check(CLI::PositiveNumber)->group(mechanics);
+      ->check(CLI::PositiveNumber)
+      ->group(mechanics);
   sub->callback([flags, sub, exit_code] { *exit_code = run_sim(*flags, *sub); });
 }
 

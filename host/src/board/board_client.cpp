@@ -17,14 +17,16 @@ uint16_t random_seq() {
 
 void check_command_text(const std::string& text) {
   if (text.empty() || text.size() > kMaxCommandText) {
-    throw std::invalid_argument("command must be 1 to " + std::to_string(kMaxCommandText) + " characters");
+    throw std::invalid_argument("command must be 1 to " + std::to_string(kMaxCommandText) +
+                                " characters");
   }
   // The board acts on a real-time byte wherever it appears, so none may hide in a command.
   for (char c : text) {
     const bool realtime = c == proto::kRealtimeStatus || c == proto::kRealtimeStop ||
                           c == proto::kRealtimeResume || c == proto::kRealtimeReset;
     if (c < 0x20 || c > 0x7E || c == '*' || realtime) {
-      throw std::invalid_argument("command '" + text + "' contains a character the protocol reserves");
+      throw std::invalid_argument("command '" + text +
+                                  "' contains a character the protocol reserves");
     }
   }
 }
@@ -32,7 +34,8 @@ void check_command_text(const std::string& text) {
 }  // namespace
 
 BoardError::BoardError(int code, const std::string& text, const std::string& command)
-    : std::runtime_error("board refused '" + command + "': error " + std::to_string(code) + " " + text),
+    : std::runtime_error("board refused '" + command + "': error " + std::to_string(code) + " " +
+                         text),
       code_(code) {}
 
 BoardClient::BoardClient(serial::ByteStream& stream, ClientOptions options)
@@ -46,9 +49,11 @@ std::optional<BoardLine> BoardClient::read_line(Clock::time_point deadline, bool
       const bool line_end = c == '\n' || c == '\r';
       if (!line_end && current_raw_.size() < kMaxRawLine) current_raw_ += c;
       const proto::FeedResult result = reader_.feed(c);
-      if (result == proto::FeedResult::kLine && options_.require_checksum && !reader_.line().has_checksum) {
+      if (result == proto::FeedResult::kLine && options_.require_checksum &&
+          !reader_.line().has_checksum) {
         damaged_seen_ = true;
-        if (on_damaged_) on_damaged_(current_raw_);  // its '*' was lost: nothing vouches for the rest
+        if (on_damaged_)
+          on_damaged_(current_raw_);  // its '*' was lost: nothing vouches for the rest
         current_raw_.clear();
         if (until_damage) return std::nullopt;
         continue;
@@ -79,7 +84,8 @@ BoardLine BoardClient::command(const std::string& text) {
   proto::LineWriter writer(buffer, sizeof buffer);
   writer.seq(seq_).raw(text.data(), static_cast<uint8_t>(text.size()));
   const uint8_t length = writer.finish();
-  if (length == 0) throw std::invalid_argument("command '" + text + "' does not fit a protocol line");
+  if (length == 0)
+    throw std::invalid_argument("command '" + text + "' does not fit a protocol line");
   const std::string line(buffer, length);
 
   // A silent try may mean the board is gone, so those are few; a try that saw damage (a line that
@@ -103,11 +109,12 @@ BoardLine BoardClient::command(const std::string& text) {
         our_line_damaged = true;
         break;
       }
-      if (reply->seq != seq_) continue;                 // a late answer to an earlier try
+      if (reply->seq != seq_) continue;  // a late answer to an earlier try
       if (reply->word == "ok") return std::move(*reply);
       if (reply->word == "err") {
         const std::string msg = reply->has("msg") ? reply->get("msg") : reply->raw;
-        throw BoardError(reply->has("code") ? static_cast<int>(reply->get_int("code")) : -1, msg, text);
+        throw BoardError(reply->has("code") ? static_cast<int>(reply->get_int("code")) : -1, msg,
+                         text);
       }
     }
     const bool saw_damage = our_line_damaged || damaged_seen_;
@@ -132,7 +139,8 @@ std::optional<BoardLine> BoardClient::next_event(int timeout_ms) {
   return std::nullopt;
 }
 
-BoardLine BoardClient::wait_event(const std::string& word, std::optional<uint16_t> seq, int timeout_ms) {
+BoardLine BoardClient::wait_event(const std::string& word, std::optional<uint16_t> seq,
+                                  int timeout_ms) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
   const auto matches = [&](const BoardLine& e) { return e.word == word && (!seq || e.seq == seq); };
   for (auto it = events_.begin(); it != events_.end(); ++it) {
@@ -151,18 +159,20 @@ BoardLine BoardClient::wait_event(const std::string& word, std::optional<uint16_
     }
     events_.push_back(std::move(*line));
   }
-  throw ProtocolError("no " + word + (seq ? " N" + std::to_string(*seq) : "") + " from the board within " +
-                      std::to_string(timeout_ms) + " ms");
+  throw ProtocolError("no " + word + (seq ? " N" + std::to_string(*seq) : "") +
+                      " from the board within " + std::to_string(timeout_ms) + " ms");
 }
 
-void BoardClient::realtime(char byte) { stream_.write(std::string(1, byte)); }
+void BoardClient::realtime(char byte) {
+  stream_.write(std::string(1, byte));
+}
 
 BoardLine BoardClient::wait_for_boot(int timeout_ms) {
   BoardLine boot = wait_event("@boot", std::nullopt, timeout_ms);
   events_.clear();  // anything before the banner came from the board's previous life
   if (boot.get_int("proto") != proto::kProtocolVersion) {
-    throw ProtocolError("the board speaks protocol v" + boot.get("proto") + " but scanhost speaks v" +
-                        std::to_string(proto::kProtocolVersion) +
+    throw ProtocolError("the board speaks protocol v" + boot.get("proto") +
+                        " but scanhost speaks v" + std::to_string(proto::kProtocolVersion) +
                         ": flash the matching firmware with `cmake --build build --target flash` "
                         "(configure with -DFLASH_PORT=<port>)");
   }

@@ -33,9 +33,9 @@ class ProtocolError : public std::runtime_error {
 };
 
 struct ClientOptions {
-  int reply_timeout_ms = 500;  // per try; PROTOCOL.md gives the board's worst-case latency
-  int retries = 4;             // retransmissions after silent tries (no reply within the timeout)
-  int damaged_retries = 30;    // retransmissions after a damaged line: the board does answer
+  int reply_timeout_ms = 500;    // per try; PROTOCOL.md gives the board's worst-case latency
+  int retries = 4;               // retransmissions after silent tries (no reply within the timeout)
+  int damaged_retries = 30;      // retransmissions after a damaged line: the board does answer
   bool require_checksum = true;  // the firmware checksums every line: one without is damaged
   std::optional<uint16_t> first_seq;  // default: random, so a restarted host never repeats the
                                       // board's last sequence number by chance of a fixed start
@@ -61,7 +61,9 @@ class BoardClient {
   // Sends a real-time byte (`?`, `!`, Ctrl-X), which the board acts on at once.
   void realtime(char byte);
   // Called for each line that failed framing (damaged on the wire): for logs and counters.
-  void on_damaged_line(std::function<void(const std::string&)> callback) { on_damaged_ = std::move(callback); }
+  void on_damaged_line(std::function<void(const std::string&)> callback) {
+    on_damaged_ = std::move(callback);
+  }
   // Number of retransmissions so far.
   int retransmissions() const { return retransmissions_; }
 

@@ -13,7 +13,8 @@ const std::string& BoardLine::get(const std::string& key) const {
 int64_t BoardLine::get_int(const std::string& key) const {
   const std::string& text = get(key);
   int32_t value;
-  if (text.size() > 255 || !proto::parse_int32(text.data(), static_cast<uint8_t>(text.size()), &value)) {
+  if (text.size() > 255 ||
+      !proto::parse_int32(text.data(), static_cast<uint8_t>(text.size()), &value)) {
     throw std::runtime_error("board line has a malformed '" + key + "': " + raw);
   }
   return value;
@@ -22,7 +23,8 @@ int64_t BoardLine::get_int(const std::string& key) const {
 double BoardLine::get_milli(const std::string& key) const {
   const std::string& text = get(key);
   int32_t value;
-  if (text.size() > 255 || !proto::parse_milli(text.data(), static_cast<uint8_t>(text.size()), &value)) {
+  if (text.size() > 255 ||
+      !proto::parse_milli(text.data(), static_cast<uint8_t>(text.size()), &value)) {
     throw std::runtime_error("board line has a malformed '" + key + "': " + raw);
   }
   return value / 1000.0;

@@ -21,7 +21,7 @@ struct Frame {
   // The image file exactly as the camera delivered it (usually JPEG): stored as is, never
   // re-encoded, so nothing of what was captured is lost.
   std::vector<uint8_t> encoded;
-  std::string extension = ".jpg";              // file name extension matching `encoded`
+  std::string extension = ".jpg";               // file name extension matching `encoded`
   std::map<std::string, std::string> metadata;  // what the camera reported (exposure, angle, ...)
 };
 

@@ -9,7 +9,8 @@ namespace camera {
 namespace {
 
 bool is_image_extension(std::string ext) {
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".tif" || ext == ".tiff";
 }
 
@@ -31,12 +32,14 @@ std::vector<std::filesystem::path> list_images(const std::filesystem::path& fold
 std::vector<uint8_t> read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CameraError("cannot open " + path.string());
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
   if (in.bad()) throw CameraError("cannot read " + path.string());
   return bytes;
 }
 
-FolderCamera::FolderCamera(const std::filesystem::path& folder) : folder_(folder), images_(list_images(folder)) {
+FolderCamera::FolderCamera(const std::filesystem::path& folder)
+    : folder_(folder), images_(list_images(folder)) {
   if (images_.empty()) throw CameraError("no images (jpg, png, tif) in " + folder.string());
 }
 
@@ -45,8 +48,9 @@ std::string FolderCamera::describe() const {
 }
 
 Frame FolderCamera::capture() {
-  if (next_ >= images_.size()) throw CameraError("all " + std::to_string(images_.size()) + " images of " +
-                                                 folder_.string() + " have been taken");
+  if (next_ >= images_.size())
+    throw CameraError("all " + std::to_string(images_.size()) + " images of " + folder_.string() +
+                      " have been taken");
   const std::filesystem::path& path = images_[next_++];
   Frame frame;
   frame.encoded = read_file(path);

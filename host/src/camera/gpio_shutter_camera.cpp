@@ -20,10 +20,12 @@ class GpiodLine : public OutputLine {
   GpiodLine(const std::string& chip_name, unsigned offset, bool active_low)
       : name_(chip_name + ":" + std::to_string(offset)) {
     chip_ = gpiod_chip_open_lookup(chip_name.c_str());
-    if (chip_ == nullptr) throw CameraError("cannot open GPIO chip " + chip_name + ": " + std::strerror(errno));
+    if (chip_ == nullptr)
+      throw CameraError("cannot open GPIO chip " + chip_name + ": " + std::strerror(errno));
     line_ = gpiod_chip_get_line(chip_, offset);
     const int flags = active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0;
-    if (line_ == nullptr || gpiod_line_request_output_flags(line_, "scanhost-shutter", flags, 0) != 0) {
+    if (line_ == nullptr ||
+        gpiod_line_request_output_flags(line_, "scanhost-shutter", flags, 0) != 0) {
       const std::string why = std::strerror(errno);
       gpiod_chip_close(chip_);
       throw CameraError("cannot claim GPIO line " + name_ + " as an output: " + why);
@@ -72,12 +74,13 @@ bool ends_with_jpeg_eoi(const std::vector<uint8_t>& bytes) {
 
 }  // namespace
 
-std::unique_ptr<OutputLine> open_gpiod_line(const std::string& chip, unsigned offset, bool active_low) {
+std::unique_ptr<OutputLine> open_gpiod_line(const std::string& chip, unsigned offset,
+                                            bool active_low) {
   return std::make_unique<GpiodLine>(chip, offset, active_low);
 }
 
-GpioShutterCamera::GpioShutterCamera(std::unique_ptr<OutputLine> line, std::filesystem::path pickup_folder,
-                                     ShutterOptions options)
+GpioShutterCamera::GpioShutterCamera(std::unique_ptr<OutputLine> line,
+                                     std::filesystem::path pickup_folder, ShutterOptions options)
     : line_(std::move(line)), pickup_folder_(std::move(pickup_folder)), options_(options) {
   if (!std::filesystem::is_directory(pickup_folder_)) {
     throw CameraError("image pickup folder " + pickup_folder_.string() + " does not exist");
@@ -103,7 +106,8 @@ Frame GpioShutterCamera::capture() {
     std::chrono::steady_clock::time_point since;
   };
   std::map<std::filesystem::path, Seen> seen;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
   while (std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(options_.poll_ms));
     const auto now = std::chrono::steady_clock::now();
@@ -127,7 +131,8 @@ Frame GpioShutterCamera::capture() {
     }
   }
   throw CameraError("no new image in " + pickup_folder_.string() + " within " +
-                    std::to_string(options_.timeout_ms) + " ms of the shutter pulse on " + line_->describe());
+                    std::to_string(options_.timeout_ms) + " ms of the shutter pulse on " +
+                    line_->describe());
 }
 
 }  // namespace camera

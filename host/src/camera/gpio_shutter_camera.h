@@ -20,18 +20,20 @@ class OutputLine {
 
 // Requests `offset` on `chip` ("gpiochip0", "/dev/gpiochip0" or a label) as an output, inactive.
 // Throws CameraError naming the chip and line.
-std::unique_ptr<OutputLine> open_gpiod_line(const std::string& chip, unsigned offset, bool active_low);
+std::unique_ptr<OutputLine> open_gpiod_line(const std::string& chip, unsigned offset,
+                                            bool active_low);
 
 struct ShutterOptions {
-  int pulse_ms = 100;       // how long the shutter line stays active
-  int timeout_ms = 15000;   // from the pulse to a complete new image in the pickup folder
+  int pulse_ms = 100;      // how long the shutter line stays active
+  int timeout_ms = 15000;  // from the pulse to a complete new image in the pickup folder
   int poll_ms = 50;
-  int stable_ms = 500;      // a new file's size must hold this long before it is taken
+  int stable_ms = 500;  // a new file's size must hold this long before it is taken
 };
 
 class GpioShutterCamera : public Camera {
  public:
-  GpioShutterCamera(std::unique_ptr<OutputLine> line, std::filesystem::path pickup_folder, ShutterOptions options = {});
+  GpioShutterCamera(std::unique_ptr<OutputLine> line, std::filesystem::path pickup_folder,
+                    ShutterOptions options = {});
 
   std::string describe() const override;
   // Pulses the line, then waits for a new image file whose size has stopped changing.

@@ -8,13 +8,15 @@ namespace camera {
 namespace {
 
 bool is_device_index(const std::string& source) {
-  return !source.empty() && source.size() < 4 && source.find_first_not_of("0123456789") == std::string::npos;
+  return !source.empty() && source.size() < 4 &&
+         source.find_first_not_of("0123456789") == std::string::npos;
 }
 
 }  // namespace
 
 bool is_live_source(const std::string& source) {
-  return is_device_index(source) || source.rfind("/dev/", 0) == 0 || source.find("://") != std::string::npos;
+  return is_device_index(source) || source.rfind("/dev/", 0) == 0 ||
+         source.find("://") != std::string::npos;
 }
 
 OpenCvCamera::OpenCvCamera(const std::string& source, OpenCvCameraOptions options)
@@ -27,7 +29,8 @@ OpenCvCamera::OpenCvCamera(const std::string& source, OpenCvCameraOptions option
   }
   const bool opened = is_device_index(source) ? capture_->open(std::stoi(source), cv::CAP_V4L2)
                                               : capture_->open(source);
-  if (!opened || !capture_->isOpened()) throw CameraError("OpenCV cannot open camera source '" + source + "'");
+  if (!opened || !capture_->isOpened())
+    throw CameraError("OpenCV cannot open camera source '" + source + "'");
   if (options_.flush_frames < 0) options_.flush_frames = is_live_source(source) ? 4 : 0;
   if (is_live_source(source)) capture_->set(cv::CAP_PROP_BUFFERSIZE, 1);
   if (options_.width > 0) capture_->set(cv::CAP_PROP_FRAME_WIDTH, options_.width);
@@ -36,18 +39,22 @@ OpenCvCamera::OpenCvCamera(const std::string& source, OpenCvCameraOptions option
 
 OpenCvCamera::~OpenCvCamera() = default;
 
-std::string OpenCvCamera::describe() const { return "opencv " + source_ + " (" + capture_->getBackendName() + ")"; }
+std::string OpenCvCamera::describe() const {
+  return "opencv " + source_ + " (" + capture_->getBackendName() + ")";
+}
 
 Frame OpenCvCamera::capture() {
   for (int i = 0; i < options_.flush_frames; ++i) {
-    if (!capture_->grab()) throw CameraError("camera source '" + source_ + "' stopped delivering frames");
+    if (!capture_->grab())
+      throw CameraError("camera source '" + source_ + "' stopped delivering frames");
   }
   cv::Mat image;
   if (!capture_->read(image) || image.empty()) {
     throw CameraError("camera source '" + source_ + "' delivered no frame");
   }
   Frame frame;
-  if (!cv::imencode(".jpg", image, frame.encoded, {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality})) {
+  if (!cv::imencode(".jpg", image, frame.encoded,
+                    {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality})) {
     throw CameraError("cannot encode the frame from '" + source_ + "' as JPEG");
   }
   frame.metadata["width"] = std::to_string(image.cols);

@@ -14,11 +14,12 @@ class VideoCapture;
 namespace camera {
 
 struct OpenCvCameraOptions {
-  int width = 0;   // requested frame size; 0 keeps the source's
+  int width = 0;  // requested frame size; 0 keeps the source's
   int height = 0;
   int jpeg_quality = 95;
   // Frames grabbed and dropped before the one returned: live sources buffer a few frames, and
-  // one taken before the platter settled must never be returned. -1: 4 for live sources, 0 for files.
+  // one taken before the platter settled must never be returned. -1: 4 for live sources, 0 for
+  // files.
   int flush_frames = -1;
 };
 

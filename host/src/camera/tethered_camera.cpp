@@ -10,12 +10,14 @@ namespace camera {
 namespace {
 
 void check(int rc, const char* what) {
-  if (rc < GP_OK) throw TetherError(rc, std::string("gphoto2: ") + what + ": " + gp_result_as_string(rc));
+  if (rc < GP_OK)
+    throw TetherError(rc, std::string("gphoto2: ") + what + ": " + gp_result_as_string(rc));
 }
 
 class Gphoto2Tether : public Tether {
  public:
-  explicit Gphoto2Tether(bool keep_on_card) : keep_on_card_(keep_on_card), context_(gp_context_new()) {}
+  explicit Gphoto2Tether(bool keep_on_card)
+      : keep_on_card_(keep_on_card), context_(gp_context_new()) {}
   ~Gphoto2Tether() override {
     disconnect();
     gp_context_unref(context_);
@@ -28,7 +30,8 @@ class Gphoto2Tether : public Tether {
     if (rc < GP_OK) {
       gp_camera_free(camera_);
       camera_ = nullptr;
-      check(rc, "no tethered camera found (is it on, in PTP mode, and not mounted by the desktop?)");
+      check(rc,
+            "no tethered camera found (is it on, in PTP mode, and not mounted by the desktop?)");
     }
   }
 
@@ -51,7 +54,8 @@ class Gphoto2Tether : public Tether {
     check(gp_camera_capture(camera_, GP_CAPTURE_IMAGE, &path, context_), "capture failed");
     CameraFile* file = nullptr;
     check(gp_file_new(&file), "cannot allocate a file");
-    const int rc = gp_camera_file_get(camera_, path.folder, path.name, GP_FILE_TYPE_NORMAL, file, context_);
+    const int rc =
+        gp_camera_file_get(camera_, path.folder, path.name, GP_FILE_TYPE_NORMAL, file, context_);
     std::vector<uint8_t> bytes;
     if (rc >= GP_OK) {
       const char* data = nullptr;
@@ -73,13 +77,18 @@ class Gphoto2Tether : public Tether {
 
 }  // namespace
 
-bool TetherError::busy() const { return code_ == GP_ERROR_CAMERA_BUSY; }
-
-bool TetherError::io() const {
-  return code_ == GP_ERROR_IO || code_ == GP_ERROR_TIMEOUT || (code_ <= GP_ERROR_IO_INIT && code_ >= GP_ERROR_IO_USB_CLAIM);
+bool TetherError::busy() const {
+  return code_ == GP_ERROR_CAMERA_BUSY;
 }
 
-std::unique_ptr<Tether> make_gphoto2_tether(bool keep_on_card) { return std::make_unique<Gphoto2Tether>(keep_on_card); }
+bool TetherError::io() const {
+  return code_ == GP_ERROR_IO || code_ == GP_ERROR_TIMEOUT ||
+         (code_ <= GP_ERROR_IO_INIT && code_ >= GP_ERROR_IO_USB_CLAIM);
+}
+
+std::unique_ptr<Tether> make_gphoto2_tether(bool keep_on_card) {
+  return std::make_unique<Gphoto2Tether>(keep_on_card);
+}
 
 TetheredCamera::TetheredCamera(std::unique_ptr<Tether> tether, TetherOptions options)
     : tether_(std::move(tether)), options_(options) {}
@@ -95,7 +104,9 @@ void TetheredCamera::ensure_connected() {
   model_ = tether_->model();
 }
 
-std::string TetheredCamera::describe() const { return "gphoto2 " + (model_.empty() ? "camera" : model_); }
+std::string TetheredCamera::describe() const {
+  return "gphoto2 " + (model_.empty() ? "camera" : model_);
+}
 
 Frame TetheredCamera::capture() {
   bool reconnected = false;

@@ -15,8 +15,8 @@ class TetherError : public CameraError {
  public:
   TetherError(int code, const std::string& what) : CameraError(what), code_(code) {}
   int code() const { return code_; }
-  bool busy() const;    // the camera is still busy with the previous shot
-  bool io() const;      // the USB link failed: reconnecting may help
+  bool busy() const;  // the camera is still busy with the previous shot
+  bool io() const;    // the USB link failed: reconnecting may help
 
  private:
   int code_;

@@ -21,8 +21,9 @@ void settle(int ms, const ScanOptions& options) {
   const auto end = Clock::now() + std::chrono::milliseconds(ms);
   while (Clock::now() < end) {
     if (options.stop_requested()) throw Interrupted();
-    std::this_thread::sleep_for(std::min(std::chrono::milliseconds(20),
-        std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now())));
+    std::this_thread::sleep_for(
+        std::min(std::chrono::milliseconds(20),
+                 std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now())));
   }
 }
 
@@ -50,7 +51,8 @@ void shoot(scanfolder::ScanFolder& folder, camera::Camera& camera, ShotChecker& 
       continue;
     }
     summary.phases.capture += since(start);
-    scanfolder::StagedImage staged = folder.stage(frame.encoded, frame.extension);  // fsyncs during the check
+    scanfolder::StagedImage staged =
+        folder.stage(frame.encoded, frame.extension);  // fsyncs during the check
     const ShotQuality quality = measure_shot(frame.encoded);
     if (const std::optional<std::string> problem = checker.problem(quality)) {
       record.rejected.push_back(*problem);
@@ -77,8 +79,8 @@ void shoot(scanfolder::ScanFolder& folder, camera::Camera& camera, ShotChecker& 
   std::string reasons;
   for (const std::string& r : record.rejected) reasons += "; " + r;
   throw ShotFailed("shot " + std::to_string(record.index) + " at " + std::to_string(commanded) +
-                   "°: no usable image after " + std::to_string(options.reshoots + 1) +
-                   " tries" + reasons);
+                   "°: no usable image after " + std::to_string(options.reshoots + 1) + " tries" +
+                   reasons);
 }
 
 void capture_stepped(scanfolder::ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
@@ -105,9 +107,9 @@ double ahead_of(double position, double target, int direction) {
   return wrapped;
 }
 
-void capture_continuous(scanfolder::ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
-                        ShotChecker& checker, const ScanOptions& options, ScanSummary& summary,
-                        Clock::time_point run_start) {
+void capture_continuous(scanfolder::ScanFolder& folder, Turntable& turntable,
+                        camera::Camera& camera, ShotChecker& checker, const ScanOptions& options,
+                        ScanSummary& summary, Clock::time_point run_start) {
   const int direction = folder.manifest().direction;
   turntable.spin(direction * options.spin_rpm);
   const int position_timeout_ms = 5000;
@@ -118,8 +120,9 @@ void capture_continuous(scanfolder::ScanFolder& folder, Turntable& turntable, ca
     const double target = folder.manifest().commanded_deg(folder.next_index());
     const double now = ahead_of(*position, target, direction);
     const double half_step = 180.0 / folder.manifest().images;
-    const bool crossed = now >= 0 && (previous ? ahead_of(*previous, target, direction) < 0 && now < 90
-                                               : now < half_step);
+    const bool crossed =
+        now >= 0 &&
+        (previous ? ahead_of(*previous, target, direction) < 0 && now < 90 : now < half_step);
     previous = position;
     if (!crossed) continue;
     try {
@@ -136,8 +139,8 @@ void capture_continuous(scanfolder::ScanFolder& folder, Turntable& turntable, ca
 
 }  // namespace
 
-ScanSummary run_capture(scanfolder::ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
-                        const ScanOptions& options) {
+ScanSummary run_capture(scanfolder::ScanFolder& folder, Turntable& turntable,
+                        camera::Camera& camera, const ScanOptions& options) {
   ScanSummary summary;
   const auto start = Clock::now();
   ShotChecker checker(options.checks);
@@ -161,8 +164,8 @@ ScanSummary run_capture(scanfolder::ScanFolder& folder, Turntable& turntable, ca
   }
   summary.complete = folder.complete();
   summary.seconds = since(start);
-  summary.phases.host = std::max(0.0, summary.seconds - summary.phases.move -
-                                          summary.phases.settle - summary.phases.capture);
+  summary.phases.host = std::max(
+      0.0, summary.seconds - summary.phases.move - summary.phases.settle - summary.phases.capture);
   return summary;
 }
 

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "camera/camera.h"
-#include "scanfolder/scan_writer.h"
 #include "capture/shot_check.h"
 #include "capture/turntable.h"
+#include "scanfolder/scan_writer.h"
 
 namespace capture {
 
@@ -28,7 +28,8 @@ struct ScanOptions {
   bool home = false;      // HOME before the first shot
   std::function<bool()> stop_requested = [] { return false; };
   // After each committed shot: the folder (with the shot) and seconds since the run began.
-  std::function<void(const scanfolder::ScanFolder&, double)> on_shot = [](const scanfolder::ScanFolder&, double) {};
+  std::function<void(const scanfolder::ScanFolder&, double)> on_shot =
+      [](const scanfolder::ScanFolder&, double) {};
 };
 
 // Where the time of a run went, measured on the host (seconds, summed over shots).
@@ -51,7 +52,7 @@ struct ScanSummary {
 
 // Takes every missing shot; on Ctrl-C (stop_requested) stops the turntable and returns with
 // `interrupted` set. Throws ShotFailed, board/serial errors; the folder stays consistent.
-ScanSummary run_capture(scanfolder::ScanFolder& folder, Turntable& turntable, camera::Camera& camera,
-                        const ScanOptions& options);
+ScanSummary run_capture(scanfolder::ScanFolder& folder, Turntable& turntable,
+                        camera::Camera& camera, const ScanOptions& options);
 
 }  // namespace capture

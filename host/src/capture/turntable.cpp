@@ -63,7 +63,8 @@ std::string Turntable::connect() {
       claim_session();
       return identity_;
     } catch (const serial::PortVanished&) {
-      if (!vanished) spdlog::warn("the board's port {} vanished while connecting: waiting", link_->describe());
+      if (!vanished)
+        spdlog::warn("the board's port {} vanished while connecting: waiting", link_->describe());
       vanished = true;
     } catch (const serial::SerialError&) {
       if (!vanished || Clock::now() > deadline) throw;
@@ -81,15 +82,17 @@ std::string Turntable::connect() {
 void Turntable::claim_session() {
   std::random_device device;
   uint16_t id = session_;
-  while (id == session_) id = static_cast<uint16_t>(std::uniform_int_distribution<int>(1, 65535)(device));
+  while (id == session_)
+    id = static_cast<uint16_t>(std::uniform_int_distribution<int>(1, 65535)(device));
   try {
     send("SESSION id=" + std::to_string(id));
     session_ = id;
   } catch (const board::BoardError& e) {
     if (e.code() != 5) throw;
     session_ = 0;
-    spdlog::warn("the firmware has no SESSION command: a reset whose @boot is lost goes unnoticed; "
-                 "flash the current firmware");
+    spdlog::warn(
+        "the firmware has no SESSION command: a reset whose @boot is lost goes unnoticed; "
+        "flash the current firmware");
   }
 }
 
@@ -98,7 +101,9 @@ bool Turntable::session_lost(const std::optional<board::BoardLine>& reply) {
   const board::BoardLine answer = reply ? *reply : send("SESSION");
   if (!answer.has("session")) return false;
   const bool lost = answer.get_int("session") != session_;
-  if (lost) spdlog::warn("the board forgot session {} ({}): it restarted unannounced", session_, answer.raw);
+  if (lost)
+    spdlog::warn("the board forgot session {} ({}): it restarted unannounced", session_,
+                 answer.raw);
   return lost;
 }
 
@@ -129,9 +134,11 @@ bool Turntable::open_client() {
         "the board on " + link_->describe() + " speaks protocol v" + info.get("proto") +
         " but scanhost speaks v" + std::to_string(proto::kProtocolVersion) +
         ": flash the matching firmware with `cmake --build build --target flash` (configure "
-        "with -DFLASH_PORT=" + link_->describe() + ")");
+        "with -DFLASH_PORT=" +
+        link_->describe() + ")");
   }
-  identity_ = "fw=" + (info.has("fw") ? info.get("fw") : std::string("?")) + " proto=" + info.get("proto");
+  identity_ =
+      "fw=" + (info.has("fw") ? info.get("fw") : std::string("?")) + " proto=" + info.get("proto");
   return booted;
 }
 
@@ -163,15 +170,17 @@ void Turntable::after_reset() {
   while (client_->next_event(0)) {
   }  // the banner (when it came) and whatever the old life left queued
   if (!home_asked_) {
-    spdlog::warn("the scan did not start at the home switch (--home): the angles after this reset "
-                 "count from the switch, not from the first shot");
+    spdlog::warn(
+        "the scan did not start at the home switch (--home): the angles after this reset "
+        "count from the switch, not from the first shot");
   }
   try {
     calm_fresh_board();
     home();
   } catch (const board::BoardError& e) {
     throw board::ProtocolError(std::string("the board restarted and lost its position, and homing "
-                                           "failed: ") + e.what() + "; home it by hand, then --resume");
+                                           "failed: ") +
+                               e.what() + "; home it by hand, then --resume");
   }
 }
 
@@ -210,8 +219,9 @@ board::BoardLine Turntable::command(const std::string& text) {
 
 bool Turntable::resume_unasked_hold(const board::BoardLine& status) {
   if (!status.has("state") || status.get("state") != "hold") return false;
-  spdlog::warn("the board paused the motion in a feed hold nobody asked for (a damaged byte?): "
-               "resuming it");
+  spdlog::warn(
+      "the board paused the motion in a feed hold nobody asked for (a damaged byte?): "
+      "resuming it");
   client_->realtime(proto::kRealtimeResume);
   return true;
 }
@@ -284,7 +294,8 @@ double Turntable::move_to(double deg) {
       pending = Recovery::kReconnect;
     }
   }
-  throw board::ProtocolError("the turntable did not reach " + milli(deg) + "° (" + last_problem + ")");
+  throw board::ProtocolError("the turntable did not reach " + milli(deg) + "° (" + last_problem +
+                             ")");
 }
 
 void Turntable::home() {
@@ -315,12 +326,15 @@ void Turntable::wait_idle() {
   const auto deadline = Clock::now() + std::chrono::milliseconds(options_.move_timeout_ms);
   while (Clock::now() < deadline) {
     const board::BoardLine status = send("STATUS");
-    if (!status.has("state") || status.get("state") == "idle" || status.get("state") == "alarm") return;
+    if (!status.has("state") || status.get("state") == "idle" || status.get("state") == "alarm")
+      return;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }
 
-void Turntable::spin(double rpm) { command("SPIN rpm=" + milli(rpm)); }
+void Turntable::spin(double rpm) {
+  command("SPIN rpm=" + milli(rpm));
+}
 
 std::optional<double> Turntable::next_position(int timeout_ms) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);

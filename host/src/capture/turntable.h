@@ -35,11 +35,11 @@ class Link {
 std::unique_ptr<Link> make_serial_link(const std::string& port, int baud);
 
 struct TurntableOptions {
-  int boot_timeout_ms = 3000;       // for `@boot` after opening; no banner: asked INFO instead
-  int move_timeout_ms = 30000;      // MOVE or HOME to its `@done`
+  int boot_timeout_ms = 3000;        // for `@boot` after opening; no banner: asked INFO instead
+  int move_timeout_ms = 30000;       // MOVE or HOME to its `@done`
   int reconnect_timeout_ms = 15000;  // how long a vanished port may stay away
-  double tolerance_deg = 0.2;       // reported against commanded angle
-  int status_poll_ms = 1000;        // silence while moving before STATUS is asked
+  double tolerance_deg = 0.2;        // reported against commanded angle
+  int status_poll_ms = 1000;         // silence while moving before STATUS is asked
   board::ClientOptions client;
   std::function<bool()> stop_requested = [] { return false; };
 };
@@ -61,7 +61,9 @@ class Turntable {
   // without one it asks STATUS, and resumes a feed hold nobody asked for.
   std::optional<double> next_position(int timeout_ms);
   // The next event of any kind within timeout_ms (e.g. GET's `@cfg` lines), or nullopt.
-  std::optional<board::BoardLine> next_event(int timeout_ms) { return client_->next_event(timeout_ms); }
+  std::optional<board::BoardLine> next_event(int timeout_ms) {
+    return client_->next_event(timeout_ms);
+  }
   // Decelerates to a stop and switches the outputs off. Never throws (it runs while unwinding).
   void stop() noexcept;
   // One command with the reconnect policy; returns the `ok` reply.
@@ -81,7 +83,8 @@ class Turntable {
   void after_reset();
   // A new session, and the motor stopped and idle: a fresh board may run a retransmitted command.
   void calm_fresh_board();
-  // Gives the board a new session id (a firmware without SESSION: the check is off, with a warning).
+  // Gives the board a new session id (a firmware without SESSION: the check is off, with a
+  // warning).
   void claim_session();
   // True when `reply` (or, without one, the board's SESSION answer) shows another session.
   bool session_lost(const std::optional<board::BoardLine>& reply = std::nullopt);

@@ -16,7 +16,7 @@ struct CleanOptions {
   bool sor = true;
   size_t sor_k = 20;
   double sor_std_ratio = 2.0;
-  float radius = 0;           // radius outlier removal; 0: off
+  float radius = 0;  // radius outlier removal; 0: off
   size_t radius_min_neighbors = 5;
 };
 

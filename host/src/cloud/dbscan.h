@@ -14,8 +14,8 @@
 namespace cloud {
 
 struct DbscanOptions {
-  float eps = 0;            // neighbourhood radius; 0: automatic, from the k-distance curve
-  size_t min_points = 10;   // a core point has this many points within eps, itself included
+  float eps = 0;                  // neighbourhood radius; 0: automatic, from the k-distance curve
+  size_t min_points = 10;         // a core point has this many points within eps, itself included
   size_t max_points = 2'000'000;  // above this, cluster voxel centroids of side eps / 2
 };
 
@@ -23,9 +23,9 @@ struct DbscanResult {
   // One per point: -1 noise, else the cluster, 0 being the largest (ties: lowest point index).
   std::vector<int32_t> labels;
   size_t clusters = 0;
-  float eps = 0;               // the radius used
-  bool downsampled = false;    // clustered on voxels
-  size_t clustered_points = 0; // points (or voxels) the clustering itself saw
+  float eps = 0;                // the radius used
+  bool downsampled = false;     // clustered on voxels
+  size_t clustered_points = 0;  // points (or voxels) the clustering itself saw
 };
 
 // Clusters `points`. Border points join the cluster of their nearest core point. Throws

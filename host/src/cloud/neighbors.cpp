@@ -51,8 +51,7 @@ void NeighborIndex::radius(const Eigen::Vector3f& query, float radius,
   tree_->findNeighbors(collector, query.data(), nanoflann::SearchParams(32, 0, false));
 }
 
-size_t NeighborIndex::count_within(const Eigen::Vector3f& query, float radius,
-                                   size_t limit) const {
+size_t NeighborIndex::count_within(const Eigen::Vector3f& query, float radius, size_t limit) const {
   if (limit == 0) return 0;
   Counter counter{radius * radius, limit};
   tree_->findNeighbors(counter, query.data(), nanoflann::SearchParams(32, 0, false));

@@ -33,7 +33,9 @@ class NeighborIndex {
     size_t kdtree_get_point_count() const { return points->size(); }
     float kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][dim]; }
     template <class Box>
-    bool kdtree_get_bbox(Box&) const { return false; }
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
   };
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Adaptor>,
                                                    Adaptor, 3, uint32_t>;

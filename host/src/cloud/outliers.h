@@ -11,7 +11,7 @@
 namespace cloud {
 
 struct SorStats {
-  double mean = 0;       // of the points' mean distances to their k neighbours
+  double mean = 0;  // of the points' mean distances to their k neighbours
   double stddev = 0;
   double threshold = 0;  // mean + std_ratio * stddev: points farther on average are dropped
 };

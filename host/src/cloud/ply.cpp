@@ -36,9 +36,9 @@ struct Header {
 
 size_t type_size(const std::string& type) {
   static const std::map<std::string, size_t> sizes = {
-      {"char", 1},  {"int8", 1},   {"uchar", 1},   {"uint8", 1},  {"short", 2},  {"int16", 2},
-      {"ushort", 2}, {"uint16", 2}, {"int", 4},    {"int32", 4},  {"uint", 4},   {"uint32", 4},
-      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+      {"char", 1},   {"int8", 1},    {"uchar", 1},  {"uint8", 1},  {"short", 2}, {"int16", 2},
+      {"ushort", 2}, {"uint16", 2},  {"int", 4},    {"int32", 4},  {"uint", 4},  {"uint32", 4},
+      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
   auto it = sizes.find(type);
   return it == sizes.end() ? 0 : it->second;
 }
@@ -193,7 +193,8 @@ void read_ply(const std::filesystem::path& path, PointCloud& cloud, TriangleMesh
         cloud.points.emplace_back(scalars[x], scalars[y], scalars[z]);
         if (normals) cloud.normals.emplace_back(scalars[nx], scalars[ny], scalars[nz]);
         if (colors) {
-          cloud.colors.push_back({static_cast<uint8_t>(scalars[r]), static_cast<uint8_t>(scalars[g]),
+          cloud.colors.push_back({static_cast<uint8_t>(scalars[r]),
+                                  static_cast<uint8_t>(scalars[g]),
                                   static_cast<uint8_t>(scalars[b])});
         }
       }

@@ -5,7 +5,8 @@
 namespace cloud {
 
 PointCloud PointCloud::select(const std::vector<uint8_t>& keep) const {
-  if (keep.size() != points.size()) throw std::invalid_argument("select: one flag per point needed");
+  if (keep.size() != points.size())
+    throw std::invalid_argument("select: one flag per point needed");
   PointCloud out;
   for (size_t i = 0; i < points.size(); ++i) {
     if (!keep[i]) continue;

@@ -59,10 +59,10 @@ void apply_root(const toml::table& root, ScanConfig* c) {
   std::string direction;
   std::string profile;
   const Section top = {
-      {"profile", text(&profile)},   {"port", text(&c->port)},
-      {"baud", integer(&c->baud)},   {"images", integer(&c->images)},
+      {"profile", text(&profile)},        {"port", text(&c->port)},
+      {"baud", integer(&c->baud)},        {"images", integer(&c->images)},
       {"start_deg", real(&c->start_deg)}, {"direction", text(&direction)},
-      {"mode", text(&c->mode)},      {"reconstruct", boolean(&c->reconstruct)},
+      {"mode", text(&c->mode)},           {"reconstruct", boolean(&c->reconstruct)},
   };
   const Section motion = {
       {"settle_ms", integer(&c->motion.settle_ms)},
@@ -80,10 +80,14 @@ void apply_root(const toml::table& root, ScanConfig* c) {
       {"max_clipped", real(&c->shots.max_clipped)},
   };
   const Section camera = {
-      {"backend", text(&c->camera.backend)},     {"address", text(&c->camera.address)},
-      {"source", text(&c->camera.source)},       {"folder", text(&c->camera.folder)},
-      {"gpio_chip", text(&c->camera.gpio_chip)}, {"gpio_line", integer(&c->camera.gpio_line)},
-      {"pulse_ms", integer(&c->camera.pulse_ms)}, {"active_low", boolean(&c->camera.active_low)},
+      {"backend", text(&c->camera.backend)},
+      {"address", text(&c->camera.address)},
+      {"source", text(&c->camera.source)},
+      {"folder", text(&c->camera.folder)},
+      {"gpio_chip", text(&c->camera.gpio_chip)},
+      {"gpio_line", integer(&c->camera.gpio_line)},
+      {"pulse_ms", integer(&c->camera.pulse_ms)},
+      {"active_low", boolean(&c->camera.active_low)},
       {"keep_on_card", boolean(&c->camera.keep_on_card)},
       {"timeout_ms", integer(&c->camera.timeout_ms)},
   };

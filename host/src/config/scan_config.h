@@ -42,10 +42,10 @@ struct ShotConfig {
 };
 
 struct CameraConfig {
-  std::string backend = "network";  // network, opencv, gphoto2, gpio, folder
+  std::string backend = "network";          // network, opencv, gphoto2, gpio, folder
   std::string address = "127.0.0.1:47800";  // network: host:port
-  std::string source;                      // opencv: device, URL, video file or image sequence
-  std::string folder;                      // folder: images to import; gpio: pickup folder
+  std::string source;                       // opencv: device, URL, video file or image sequence
+  std::string folder;                       // folder: images to import; gpio: pickup folder
   std::string gpio_chip = "gpiochip0";
   int gpio_line = 17;
   int pulse_ms = 100;
@@ -60,7 +60,7 @@ struct ScanConfig {
   int baud = 115200;
   int images = 80;
   double start_deg = 0;
-  int direction = +1;  // +1 counter-clockwise from above ("ccw"), -1 clockwise ("cw")
+  int direction = +1;         // +1 counter-clockwise from above ("ccw"), -1 clockwise ("cw")
   std::string mode = "step";  // "step": move, stop, shoot; "continuous": spin, shoot on @pos
   bool reconstruct = true;
   MotionConfig motion;

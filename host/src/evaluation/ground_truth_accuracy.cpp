@@ -49,7 +49,8 @@ GroundTruthFit fit_to_ground_truth(const colmap::Model& model, const ScanGroundT
   return fit;
 }
 
-GroundTruthReport measure_against_ground_truth(const fs::path& cloud_ply, const colmap::Model& model,
+GroundTruthReport measure_against_ground_truth(const fs::path& cloud_ply,
+                                               const colmap::Model& model,
                                                const ScanGroundTruth& truth,
                                                const AccuracyOptions& options) {
   GroundTruthReport report;

@@ -10,15 +10,15 @@
 #include <string>
 
 #include "cloud/point_cloud.h"
+#include "colmap/model.h"
 #include "evaluation/cloud_accuracy.h"
 #include "geometry/alignment.h"
-#include "colmap/model.h"
 #include "geometry/pose.h"
 
 namespace evaluation {
 
 struct ScanGroundTruth {
-  cloud::TriangleMesh mesh;                // platter frame, mm
+  cloud::TriangleMesh mesh;                     // platter frame, mm
   std::map<std::string, geometry::Pose> poses;  // platter to camera, by image file stem ("0003")
 };
 
@@ -28,8 +28,8 @@ std::optional<ScanGroundTruth> read_scan_ground_truth(const std::filesystem::pat
 
 struct GroundTruthFit {
   geometry::Similarity alignment;  // model frame -> platter frame
-  int cameras = 0;            // registered images with a true pose
-  double camera_rms = 0;      // of the aligned camera centres against the true ones, mm
+  int cameras = 0;                 // registered images with a true pose
+  double camera_rms = 0;           // of the aligned camera centres against the true ones, mm
 };
 
 // Aligns the model's camera centres onto the true ones (images matched by file stem). Throws

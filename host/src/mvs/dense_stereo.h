@@ -27,10 +27,10 @@ struct StereoOptions {
 };
 
 struct StereoResult {
-  std::string engine;  // "cpu-patchmatch" or "colmap-patch_match_stereo"
-  MvsSummary mvs;      // CPU engine only
-  std::filesystem::path fused;  // <workspace>/dense/fused.ply
-  cloud::PointCloud cloud;      // what it holds: never empty
+  std::string engine;                       // "cpu-patchmatch" or "colmap-patch_match_stereo"
+  MvsSummary mvs;                           // CPU engine only
+  std::filesystem::path fused;              // <workspace>/dense/fused.ply
+  cloud::PointCloud cloud;                  // what it holds: never empty
   std::vector<colmap::StageTiming> stages;  // every stage, COLMAP's and the project's
 };
 

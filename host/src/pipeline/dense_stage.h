@@ -35,7 +35,7 @@ struct DenseOptions {
 };
 
 struct DenseResult {
-  std::string engine;  // "cpu-patchmatch" or "colmap-patch_match_stereo"
+  std::string engine;   // "cpu-patchmatch" or "colmap-patch_match_stereo"
   mvs::MvsSummary mvs;  // CPU engine only
   size_t fused_points = 0;
   cloud::CleanReport clean;

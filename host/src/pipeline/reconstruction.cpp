@@ -24,7 +24,8 @@ using sfm::TurntableCalibration;
 
 namespace {
 
-scanfolder::ScanInput open_with_angles(const fs::path& dir, const std::optional<fs::path>& angles_file) {
+scanfolder::ScanInput open_with_angles(const fs::path& dir,
+                                       const std::optional<fs::path>& angles_file) {
   scanfolder::ScanInput input = scanfolder::open_input(dir);
   if (angles_file) scanfolder::apply_angles(input, scanfolder::read_angle_list(*angles_file));
   return input;
@@ -47,7 +48,8 @@ void print_calibration(const TurntableCalibration& cal, const fs::path& path, st
 TurntableCalibration calibration_from_reference(const scanfolder::ScanInput& input,
                                                 const fs::path& reference_file) {
   std::map<std::string, ReferenceView> by_name;
-  for (const ReferenceView& view : sfm::read_reference_views(reference_file)) by_name[view.name] = view;
+  for (const ReferenceView& view : sfm::read_reference_views(reference_file))
+    by_name[view.name] = view;
   std::vector<geometry::Pose> poses;
   std::vector<double> angles;
   std::vector<bool> flips;
@@ -68,20 +70,22 @@ TurntableCalibration calibration_from_reference(const scanfolder::ScanInput& inp
   const cv::Mat image = cv::imread(first.string(), cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error(first.string() + ": cannot be decoded as an image");
   return sfm::calibrate_turntable(poses, angles, flips, Eigen::Vector3d::Zero(),
-                             sfm::intrinsics_from_k(*k, image.cols, image.rows),
-                             "reference poses " + reference_file.string());
+                                  sfm::intrinsics_from_k(*k, image.cols, image.rows),
+                                  "reference poses " + reference_file.string());
 }
 
 // The calibration of the last uncalibrated reconstruction in `ws`: from the mapper's own poses
 // (<ws>/incremental) when it put them on the ring, else from <ws>/sparse.
-TurntableCalibration calibration_from_model(const scanfolder::ScanInput& input, const fs::path& ws) {
+TurntableCalibration calibration_from_model(const scanfolder::ScanInput& input,
+                                            const fs::path& ws) {
   const fs::path mapper_model = ws / "incremental";
   const fs::path model_dir = colmap::has_binary_model(mapper_model) ? mapper_model : ws / "sparse";
   if (!colmap::has_binary_model(model_dir)) {
     throw std::runtime_error("no sparse model in " + model_dir.string() +
                              ": run `scanhost reconstruct` on this input first (uncalibrated)");
   }
-  return sfm::calibrate_from_model(input, colmap::read_binary_model(model_dir), "model " + model_dir.string());
+  return sfm::calibrate_from_model(input, colmap::read_binary_model(model_dir),
+                                   "model " + model_dir.string());
 }
 
 }  // namespace
@@ -100,8 +104,8 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
   options.colmap = command.colmap;
   options.progress = [&out](const std::string& line) { out << line << std::endl; };
   if (!command.uncalibrated) {
-    const fs::path path =
-        command.calibration ? *command.calibration : sfm::calibration_path_for_profile(command.profile);
+    const fs::path path = command.calibration ? *command.calibration
+                                              : sfm::calibration_path_for_profile(command.profile);
     if (command.calibration || fs::exists(path)) {
       if (!input.has_angles() && !command.calibration) {
         out << "turntable calibration " << path.string()
@@ -149,8 +153,9 @@ void print_dense(const DenseResult& dense, std::ostream& out) {
 }
 
 // A simulated scan knows its object: how close the cloud came, in the platter frame.
-std::optional<evaluation::GroundTruthReport> evaluate_against_ground_truth(
-    const SparseStage& stage, const DenseResult& dense, std::ostream& out) {
+std::optional<evaluation::GroundTruthReport> evaluate_against_ground_truth(const SparseStage& stage,
+                                                                           const DenseResult& dense,
+                                                                           std::ostream& out) {
   if (!stage.input.is_scan_folder) return std::nullopt;
   const auto truth = evaluation::read_scan_ground_truth(stage.input.root);
   if (!truth) return std::nullopt;
@@ -163,7 +168,9 @@ std::optional<evaluation::GroundTruthReport> evaluate_against_ground_truth(
 
 }  // namespace
 
-fs::path default_profile() { return SCANNER_DEFAULT_PROFILE; }
+fs::path default_profile() {
+  return SCANNER_DEFAULT_PROFILE;
+}
 
 int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err) {
   try {
@@ -187,9 +194,10 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
     write_metrics_json(metrics, metrics_path);
     if (command.dense && !command.keep_workspace) {
       const uintmax_t freed = prune_workspace(stage.workspace);
-      out << fmt::format("\nworkspace pruned: {:.0f} MB of dense intermediates removed "
-                         "(--keep-workspace keeps them)\n",
-                         static_cast<double>(freed) / 1e6);
+      out << fmt::format(
+          "\nworkspace pruned: {:.0f} MB of dense intermediates removed "
+          "(--keep-workspace keeps them)\n",
+          static_cast<double>(freed) / 1e6);
     }
     return 0;
   } catch (const std::exception& e) {
@@ -219,8 +227,8 @@ int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostre
           "reconstruction is not good enough to calibrate from",
           100 * cal.ring_rms_residual / cal.radius, 100 * sfm::kMaxRingResidualRatio));
     }
-    const fs::path path =
-        command.calibration ? *command.calibration : sfm::calibration_path_for_profile(command.profile);
+    const fs::path path = command.calibration ? *command.calibration
+                                              : sfm::calibration_path_for_profile(command.profile);
     sfm::save_calibration(cal, path);
     print_calibration(cal, path, out);
     return 0;

@@ -33,12 +33,12 @@ struct ReconstructCommand {
   std::string colmap = "colmap";
   // The dense stage after the sparse one.
   bool dense = true;
-  bool mesh = false;             // also a Poisson mesh
-  bool remove_platter = true;    // cut the platter from a scan folder's cloud (--keep-platter)
-  int dense_image_size = 640;    // longest side of the dense images (0: as captured)
-  float dbscan_eps = 0;          // 0: automatic, from the k-distance curve
+  bool mesh = false;           // also a Poisson mesh
+  bool remove_platter = true;  // cut the platter from a scan folder's cloud (--keep-platter)
+  int dense_image_size = 640;  // longest side of the dense images (0: as captured)
+  float dbscan_eps = 0;        // 0: automatic, from the k-distance curve
   size_t dbscan_min_points = 10;
-  bool keep_workspace = false;   // keep the dense stage's undistorted images and depth maps
+  bool keep_workspace = false;  // keep the dense stage's undistorted images and depth maps
 };
 
 struct CalibrateCommand {

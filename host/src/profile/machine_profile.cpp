@@ -81,7 +81,8 @@ class Reader {
 }  // namespace
 
 uint32_t MachineProfile::steps_per_platter_rev() const {
-  return static_cast<uint32_t>(uint64_t{steps_per_rev} * step_mode * gear_platter_teeth / gear_motor_teeth);
+  return static_cast<uint32_t>(uint64_t{steps_per_rev} * step_mode * gear_platter_teeth /
+                               gear_motor_teeth);
 }
 
 MachineProfile load_profile(const std::filesystem::path& path) {
@@ -128,11 +129,14 @@ MachineProfile load_profile(const std::filesystem::path& path) {
 
   if (p.dc_pwm_min > p.dc_pwm_max) r.fail("dc", "pwm_min", "must not exceed pwm_max");
   if (uint64_t{p.steps_per_rev} * p.step_mode * p.gear_platter_teeth % p.gear_motor_teeth != 0) {
-    r.fail("gear", "motor_teeth", "must divide steps_per_rev x step_mode x platter_teeth: a platter "
+    r.fail("gear", "motor_teeth",
+           "must divide steps_per_rev x step_mode x platter_teeth: a platter "
            "revolution must be a whole number of steps, or positions drift");
   }
-  if (p.camera_cx() > p.camera_image_width) r.fail("camera", "cx_px", "must lie inside image_width");
-  if (p.camera_cy() > p.camera_image_height) r.fail("camera", "cy_px", "must lie inside image_height");
+  if (p.camera_cx() > p.camera_image_width)
+    r.fail("camera", "cx_px", "must lie inside image_width");
+  if (p.camera_cy() > p.camera_image_height)
+    r.fail("camera", "cy_px", "must lie inside image_height");
   if (p.max_object_diameter_mm > p.platter_diameter_mm) {
     r.fail("platter", "max_object_diameter_mm", "must not exceed diameter_mm");
   }

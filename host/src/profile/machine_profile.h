@@ -16,7 +16,7 @@ struct MachineProfile {
   uint16_t steps_per_rev = 200;
   uint8_t step_mode = 2;  // microsteps per full step: 1 full, 2 half
   bool invert_direction = false;
-  uint32_t max_speed = 800;     // steps/s
+  uint32_t max_speed = 800;      // steps/s
   uint32_t acceleration = 1600;  // steps/s²
   uint8_t run_duty = 255;
   uint8_t hold_duty = 96;

@@ -12,8 +12,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const std::string header =
-        profile::firmware_defaults_header(profile::load_profile(argv[1]), std::filesystem::path(argv[1]).filename());
+    const std::string header = profile::firmware_defaults_header(
+        profile::load_profile(argv[1]), std::filesystem::path(argv[1]).filename());
     // Rewrite only on change, so that the firmware is not rebuilt for nothing.
     std::ifstream existing(argv[2]);
     std::stringstream old;

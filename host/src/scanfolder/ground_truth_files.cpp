@@ -9,7 +9,9 @@ namespace scanfolder {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path ground_truth_dir(const fs::path& scan_root) { return scan_root / "groundtruth"; }
+fs::path ground_truth_dir(const fs::path& scan_root) {
+  return scan_root / "groundtruth";
+}
 
 fs::path object_mesh_path(const fs::path& scan_root) {
   return ground_truth_dir(scan_root) / "object.ply";

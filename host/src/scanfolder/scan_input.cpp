@@ -26,7 +26,8 @@ Shot shot_from_record(const ShotRecord& record, const fs::path& root) {
   const fs::path path = root / record.file;
   if (!fs::exists(path)) throw std::runtime_error("image " + path.string() + " is missing");
   const fs::path real = fs::canonical(path), real_root = fs::canonical(root);
-  const auto [end, unused] = std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
+  const auto [end, unused] =
+      std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
   if (end != real_root.end()) {
     throw std::runtime_error("image " + path.string() + " leads outside the scan folder (to " +
                              real.string() + ")");
@@ -127,8 +128,9 @@ ScanInput read_scan_folder(const fs::path& dir) {
   if (input.shots.empty()) throw std::runtime_error(journal.string() + ": no shots");
   const int declared = manifest.images;
   if (declared != static_cast<int>(input.shots.size())) {
-    throw std::runtime_error((dir / "scan.json").string() + " declares " + std::to_string(declared) +
-                             " images but the journal lists " + std::to_string(input.shots.size()));
+    throw std::runtime_error((dir / "scan.json").string() + " declares " +
+                             std::to_string(declared) + " images but the journal lists " +
+                             std::to_string(input.shots.size()));
   }
   if (fs::is_regular_file(dir / "background.jpg")) input.background = dir / "background.jpg";
   return input;

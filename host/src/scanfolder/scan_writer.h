@@ -4,7 +4,6 @@
 // holds only whole shots and `--resume` continues at the first missing one.
 #pragma once
 
-
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -78,6 +77,5 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 std::string sha256_hex(const void* data, size_t size);
 // UTC time as 2026-12-13T14:15:06.123Z.
 std::string utc_timestamp(std::chrono::system_clock::time_point time);
-
 
 }  // namespace scanfolder

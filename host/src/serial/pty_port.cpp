@@ -14,13 +14,20 @@ namespace {
 
 speed_t termios_speed(int baud) {
   switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
-    default: throw SerialError("unsupported baud rate " + std::to_string(baud));
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    default:
+      throw SerialError("unsupported baud rate " + std::to_string(baud));
   }
 }
 
@@ -66,7 +73,8 @@ void PtyPort::write(const std::string& bytes) {
 std::string PtyPort::read(size_t max, int timeout_ms) {
   pollfd pfd{fd_, POLLIN, 0};
   const int ready = ::poll(&pfd, 1, timeout_ms);
-  if (ready < 0 && errno != EINTR) throw SerialError("cannot wait on serial port " + name_ + ": " + std::strerror(errno));
+  if (ready < 0 && errno != EINTR)
+    throw SerialError("cannot wait on serial port " + name_ + ": " + std::strerror(errno));
   if (ready <= 0) return "";
   // A pty whose other end closed reports POLLHUP and reads fail with EIO: the simulator has gone.
   std::string buffer(max, '\0');
@@ -74,7 +82,8 @@ std::string PtyPort::read(size_t max, int timeout_ms) {
   if (n == 0 || (n < 0 && (errno == EIO || (pfd.revents & POLLHUP)))) {
     throw PortVanished("serial port " + name_ + " is gone");
   }
-  if (n < 0) throw SerialError("cannot read from serial port " + name_ + ": " + std::strerror(errno));
+  if (n < 0)
+    throw SerialError("cannot read from serial port " + name_ + ": " + std::strerror(errno));
   buffer.resize(static_cast<size_t>(n));
   return buffer;
 }

@@ -8,14 +8,17 @@
 namespace serial {
 namespace {
 
-std::string text_or_empty(const char* s) { return s ? s : ""; }
+std::string text_or_empty(const char* s) {
+  return s ? s : "";
+}
 
 }  // namespace
 
 std::vector<PortInfo> list_ports() {
   sp_port** ports = nullptr;
   if (sp_list_ports(&ports) != SP_OK) {
-    throw SerialError(std::string("cannot list serial ports: ") + text_or_empty(sp_last_error_message()));
+    throw SerialError(std::string("cannot list serial ports: ") +
+                      text_or_empty(sp_last_error_message()));
   }
   std::vector<PortInfo> result;
   for (sp_port** p = ports; *p != nullptr; ++p) {
@@ -24,7 +27,8 @@ std::vector<PortInfo> list_ports() {
     info.description = text_or_empty(sp_get_port_description(*p));
     int vid = 0;
     int pid = 0;
-    if (sp_get_port_transport(*p) == SP_TRANSPORT_USB && sp_get_port_usb_vid_pid(*p, &vid, &pid) == SP_OK) {
+    if (sp_get_port_transport(*p) == SP_TRANSPORT_USB &&
+        sp_get_port_usb_vid_pid(*p, &vid, &pid) == SP_OK) {
       info.usb_vid = static_cast<uint16_t>(vid);
       info.usb_pid = static_cast<uint16_t>(pid);
       info.product = text_or_empty(sp_get_port_usb_product(*p));
@@ -61,7 +65,8 @@ SerialPort::SerialPort(const std::string& name, int baud) : name_(name) {
     fail("cannot open", rc);
   }
   if ((rc = sp_set_baudrate(port_, baud)) != SP_OK || (rc = sp_set_bits(port_, 8)) != SP_OK ||
-      (rc = sp_set_parity(port_, SP_PARITY_NONE)) != SP_OK || (rc = sp_set_stopbits(port_, 1)) != SP_OK ||
+      (rc = sp_set_parity(port_, SP_PARITY_NONE)) != SP_OK ||
+      (rc = sp_set_stopbits(port_, 1)) != SP_OK ||
       (rc = sp_set_flowcontrol(port_, SP_FLOWCONTROL_NONE)) != SP_OK) {
     fail("cannot configure", rc);
   }
@@ -76,22 +81,26 @@ SerialPort::~SerialPort() {
 
 void SerialPort::fail(const std::string& what, sp_return code) const {
   const std::string message = what + " serial port " + name_ + ": " +
-                              (code == SP_ERR_FAIL ? text_or_empty(sp_last_error_message()) : "error " + std::to_string(code));
+                              (code == SP_ERR_FAIL ? text_or_empty(sp_last_error_message())
+                                                   : "error " + std::to_string(code));
   struct stat st {};
-  if (port_ != nullptr && stat(name_.c_str(), &st) != 0) throw PortVanished(message + " (the device is gone)");
+  if (port_ != nullptr && stat(name_.c_str(), &st) != 0)
+    throw PortVanished(message + " (the device is gone)");
   throw SerialError(message);
 }
 
 void SerialPort::write(const std::string& bytes) {
   const sp_return rc = sp_blocking_write(port_, bytes.data(), bytes.size(), 1000);
   if (rc < 0) fail("cannot write to", rc);
-  if (static_cast<size_t>(rc) != bytes.size()) throw SerialError("write to " + name_ + " timed out");
+  if (static_cast<size_t>(rc) != bytes.size())
+    throw SerialError("write to " + name_ + " timed out");
 }
 
 std::string SerialPort::read(size_t max, int timeout_ms) {
   std::string buffer(max, '\0');
   // Wait for the first byte, then take whatever else has already arrived.
-  sp_return rc = sp_blocking_read_next(port_, buffer.data(), max, static_cast<unsigned>(timeout_ms));
+  sp_return rc =
+      sp_blocking_read_next(port_, buffer.data(), max, static_cast<unsigned>(timeout_ms));
   if (rc < 0) fail("cannot read from", rc);
   if (rc == 0) {
     // A vanished tty reads as end-of-file, not as an error: check that the device is still there.

@@ -31,8 +31,8 @@ std::vector<IndexPair> turntable_pairs(const std::vector<double>& angles_deg, si
 // The mapper's first pair: the verified, non-degenerate pair with the most inliers among those
 // whose angles differ by min_deg..max_deg (well apart, so the first points have depth); nullopt
 // when there is none.
-std::optional<IndexPair> choose_initial_pair(const std::vector<double>& angles_deg,
-                                             const std::map<IndexPair, colmap::VerifiedPair>& verified,
-                                             double min_deg, double max_deg);
+std::optional<IndexPair> choose_initial_pair(
+    const std::vector<double>& angles_deg,
+    const std::map<IndexPair, colmap::VerifiedPair>& verified, double min_deg, double max_deg);
 
 }  // namespace sfm

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "scanfolder/scan_input.h"
 #include "geometry/pose.h"
+#include "scanfolder/scan_input.h"
 
 namespace sfm {
 

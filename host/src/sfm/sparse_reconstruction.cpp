@@ -13,16 +13,16 @@
 
 namespace sfm {
 using colmap::Camera;
+using colmap::camera_model_from_name;
 using colmap::ColmapDatabase;
 using colmap::ColmapError;
 using colmap::ColmapRunner;
 using colmap::DatabaseImage;
+using colmap::has_binary_model;
 using colmap::Image;
 using colmap::Model;
-using colmap::VerifiedPair;
-using colmap::camera_model_from_name;
-using colmap::has_binary_model;
 using colmap::read_binary_model;
+using colmap::VerifiedPair;
 using colmap::write_text_model;
 using geometry::Pose;
 namespace fs = std::filesystem;
@@ -47,7 +47,8 @@ void clear_workspace(const fs::path& workspace) {
   }
 }
 
-void check_image_size(const scanfolder::ScanInput& input, const scanfolder::CameraIntrinsics& camera) {
+void check_image_size(const scanfolder::ScanInput& input,
+                      const scanfolder::CameraIntrinsics& camera) {
   const fs::path first = input.image_dir / input.shots.front().name;
   const cv::Mat image = cv::imread(first.string(), cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error(first.string() + ": cannot be decoded as an image");
@@ -224,7 +225,8 @@ std::vector<double> colmap_params(const scanfolder::CameraIntrinsics& camera) {
   return {camera.fx, camera.fy, camera.cx, camera.cy};
 }
 
-ReconstructResult reconstruct(const scanfolder::ScanInput& input, const ReconstructOptions& options) {
+ReconstructResult reconstruct(const scanfolder::ScanInput& input,
+                              const ReconstructOptions& options) {
   if (input.shots.size() < 3) throw std::runtime_error("a reconstruction needs at least 3 images");
   if (options.calibration && !input.has_angles()) {
     throw std::runtime_error(

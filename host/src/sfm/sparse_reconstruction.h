@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "scanfolder/scan_input.h"
 #include "colmap/model.h"
 #include "colmap/runner.h"
+#include "scanfolder/scan_input.h"
 #include "sfm/masks.h"
 #include "sfm/turntable_calibration.h"
 
@@ -36,7 +36,7 @@ struct ReconstructOptions {
   double initial_pair_min_deg = 20;  // the mapper's first pair is this far apart at least...
   double initial_pair_max_deg = 60;  // ...and at most
   std::string colmap = "colmap";     // program name or path
-  colmap::ColmapRunner::Progress progress;   // one line per stage; may be empty
+  colmap::ColmapRunner::Progress progress;  // one line per stage; may be empty
 };
 
 struct ReconstructResult {
@@ -52,9 +52,10 @@ struct ReconstructResult {
   std::optional<colmap::Model> mapper_model;
 };
 
-// Runs the whole sparse reconstruction. Throws colmap::ColmapError (stage failed, colmap missing) or
-// std::runtime_error (bad input, no model) with a message for the user.
-ReconstructResult reconstruct(const scanfolder::ScanInput& input, const ReconstructOptions& options);
+// Runs the whole sparse reconstruction. Throws colmap::ColmapError (stage failed, colmap missing)
+// or std::runtime_error (bad input, no model) with a message for the user.
+ReconstructResult reconstruct(const scanfolder::ScanInput& input,
+                              const ReconstructOptions& options);
 
 // Most a shot may be off its commanded angle on the mapper's ring for the poses to be put on the
 // ring: more is a turntable that slipped (or not a turntable). Middlebury's temple: up to 0.65°.

@@ -13,13 +13,13 @@
 
 namespace sfm {
 using colmap::Camera;
+using colmap::camera_model_name;
 using colmap::CameraModel;
 using colmap::Image;
 using colmap::Model;
-using colmap::camera_model_name;
+using geometry::fit_ring;
 using geometry::Pose;
 using geometry::RingFit;
-using geometry::fit_ring;
 namespace {
 
 using nlohmann::json;

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "scanfolder/scan_input.h"
 #include "colmap/model.h"
 #include "geometry/pose.h"
+#include "scanfolder/scan_input.h"
 
 namespace sfm {
 
@@ -53,8 +53,8 @@ TurntableCalibration calibrate_turntable(const std::vector<geometry::Pose>& pose
 // the median of its points as the object's centre, its camera. Throws std::runtime_error for
 // fewer than 3 such shots or a camera model a calibration cannot hold, std::invalid_argument
 // when the centres make no ring.
-TurntableCalibration calibrate_from_model(const scanfolder::ScanInput& input, const colmap::Model& model,
-                                          const std::string& source);
+TurntableCalibration calibrate_from_model(const scanfolder::ScanInput& input,
+                                          const colmap::Model& model, const std::string& source);
 
 // Centres further off their ring than this share of its radius are not a turntable ring.
 constexpr double kMaxRingResidualRatio = 0.05;

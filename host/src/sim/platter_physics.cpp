@@ -36,7 +36,9 @@ Platter::Platter(const profile::MachineProfile& profile, const PlatterParams& pa
   if (params_.dc_friction_duty < 0) params_.dc_friction_duty = 0.9 * profile.dc_pwm_min / 255.0;
 }
 
-double Platter::half_step_rad() const { return 2 * kPi / (2.0 * profile_.steps_per_rev); }
+double Platter::half_step_rad() const {
+  return 2 * kPi / (2.0 * profile_.steps_per_rev);
+}
 
 void Platter::set_bridge(uint64_t cycle, uint8_t in1_to_in4) {
   advance_to(cycle);
@@ -90,7 +92,8 @@ void Platter::step(double dt) {
 // Two-phase hybrid stepper: torque -i_a sin(Nθ) + i_b cos(Nθ), weakened by back-EMF at speed.
 void Platter::step_stepper(double dt) {
   const double k = dt / params_.coil_tau_s;
-  const double target_a = bridge_sign(bridge_, 0) * duty_a_, target_b = bridge_sign(bridge_, 2) * duty_b_;
+  const double target_a = bridge_sign(bridge_, 0) * duty_a_,
+               target_b = bridge_sign(bridge_, 2) * duty_b_;
   current_a_ += (target_a - current_a_) * std::min(1.0, k);
   current_b_ += (target_b - current_b_) * std::min(1.0, k);
   const double poles = profile_.steps_per_rev / 4.0;
@@ -99,7 +102,8 @@ void Platter::step_stepper(double dt) {
   const double e = poles * theta_;
   const double motor =
       single_coil_nm * falloff * (-current_a_ * std::sin(e) + current_b_ * std::cos(e));
-  const double inertia = params_.rotor_inertia_kgm2 + params_.platter_inertia_kgm2 / (ratio_ * ratio_);
+  const double inertia =
+      params_.rotor_inertia_kgm2 + params_.platter_inertia_kgm2 / (ratio_ * ratio_);
   // The field's speed from the commanded angle's lag behind its low-passed copy.
   constexpr double kFieldTau = 0.002;
   const double field = commanded_half_ * half_step_rad();
@@ -111,7 +115,8 @@ void Platter::step_stepper(double dt) {
   if (omega_ == 0 && std::abs(drive) <= params_.coulomb_nm) return;  // static friction holds
   drive -= std::copysign(params_.coulomb_nm, omega_ != 0 ? omega_ : drive);
   const double next = omega_ + dt * drive / inertia;
-  omega_ = (omega_ != 0 && (next > 0) != (omega_ > 0)) ? 0 : next;  // friction stops, never reverses
+  omega_ =
+      (omega_ != 0 && (next > 0) != (omega_ > 0)) ? 0 : next;  // friction stops, never reverses
   theta_ += dt * omega_;
 }
 
@@ -153,7 +158,8 @@ void Platter::apply_gear_and_stall(double t) {
   }
   if (stall_active_) {
     // The jammed platter lets the motor move only inside the gap.
-    const double lo = (after - half_gap) * kPi / 180 * ratio_, hi = (after + half_gap) * kPi / 180 * ratio_;
+    const double lo = (after - half_gap) * kPi / 180 * ratio_,
+                 hi = (after + half_gap) * kPi / 180 * ratio_;
     const double gear = direction_ * theta_;
     if (gear < lo || gear > hi) {
       theta_ = direction_ * std::clamp(gear, lo, hi);
@@ -163,18 +169,26 @@ void Platter::apply_gear_and_stall(double t) {
   platter_deg_ = after;
 }
 
-double Platter::motor_steps() const { return theta_ / half_step_rad() * profile_.step_mode / 2; }
+double Platter::motor_steps() const {
+  return theta_ / half_step_rad() * profile_.step_mode / 2;
+}
 
-int64_t Platter::commanded_steps() const { return commanded_half_ * profile_.step_mode / 2; }
+int64_t Platter::commanded_steps() const {
+  return commanded_half_ * profile_.step_mode / 2;
+}
 
 int64_t Platter::lost_steps() const {
   const double behind_half = commanded_half_ - theta_ / half_step_rad();
   return static_cast<int64_t>(std::lround(behind_half / 8)) * 8 * profile_.step_mode / 2;
 }
 
-int64_t Platter::injected_lost_steps() const { return injected_lost_half_ * profile_.step_mode / 2; }
+int64_t Platter::injected_lost_steps() const {
+  return injected_lost_half_ * profile_.step_mode / 2;
+}
 
-bool Platter::home_active() const { return in_window(platter_deg_, params_.home_deg, params_.home_width_deg); }
+bool Platter::home_active() const {
+  return in_window(platter_deg_, params_.home_deg, params_.home_width_deg);
+}
 
 bool Platter::index_active() const {
   return in_window(platter_deg_, params_.index_deg, params_.index_width_deg);

@@ -39,9 +39,9 @@ struct PlatterParams {
 
 // Faults of the mechanics.
 struct MechanicalFaults {
-  double lose_step_rate = 0;         // per step: the rotor slips one electrical cycle back
-  std::optional<double> stall_deg;   // the platter jams when it reaches this angle (mod 360)...
-  double stall_for_s = 1e9;          // ...for this long
+  double lose_step_rate = 0;        // per step: the rotor slips one electrical cycle back
+  std::optional<double> stall_deg;  // the platter jams when it reaches this angle (mod 360)...
+  double stall_for_s = 1e9;         // ...for this long
   uint64_t seed = 1;
 };
 
@@ -92,12 +92,12 @@ class Platter {
 
   uint64_t cycle_ = 0;
   uint8_t bridge_ = 0;
-  double duty_a_ = 0, duty_b_ = 0;      // commanded 0..1
+  double duty_a_ = 0, duty_b_ = 0;        // commanded 0..1
   double current_a_ = 0, current_b_ = 0;  // coil currents, signed fractions of full
-  double theta_ = 0, omega_ = 0;        // motor shaft, rad and rad/s
-  double field_smooth_ = 0;             // the commanded angle, low-passed: its lag gives its speed
+  double theta_ = 0, omega_ = 0;          // motor shaft, rad and rad/s
+  double field_smooth_ = 0;  // the commanded angle, low-passed: its lag gives its speed
   double platter_deg_ = 0;
-  int phase_ = -1;                      // half-step phase 0..7 of the last energised pattern
+  int phase_ = -1;              // half-step phase 0..7 of the last energised pattern
   int64_t commanded_half_ = 0;  // half steps the coil patterns commanded
   int64_t injected_lost_half_ = 0;
   bool stall_active_ = false, stall_done_ = false;

@@ -4,9 +4,11 @@
 
 namespace sim {
 
-SerialFaults::SerialFaults(const SerialFaultRates& rates, uint64_t seed) : rates_(rates), rng_(seed) {
+SerialFaults::SerialFaults(const SerialFaultRates& rates, uint64_t seed)
+    : rates_(rates), rng_(seed) {
   for (double r : {rates.drop, rates.corrupt, rates.duplicate}) {
-    if (!(r >= 0 && r <= 1)) throw std::invalid_argument("a serial fault rate must be between 0 and 1");
+    if (!(r >= 0 && r <= 1))
+      throw std::invalid_argument("a serial fault rate must be between 0 and 1");
   }
   if (rates.drop + rates.corrupt + rates.duplicate > 1) {
     throw std::invalid_argument("the serial fault rates add up to more than 1");

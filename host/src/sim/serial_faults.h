@@ -9,7 +9,7 @@
 namespace sim {
 
 struct SerialFaultRates {
-  double drop = 0;       // probability per byte
+  double drop = 0;  // probability per byte
   double corrupt = 0;
   double duplicate = 0;
 };
@@ -23,7 +23,8 @@ class SerialFaults {
  public:
   // Throws std::invalid_argument when a rate is outside 0..1 or they sum above 1.
   SerialFaults(const SerialFaultRates& rates, uint64_t seed);
-  // Sends one byte down the wire: appends what comes out (nothing, it, a damaged copy, or it twice).
+  // Sends one byte down the wire: appends what comes out (nothing, it, a damaged copy, or it
+  // twice).
   void pass(uint8_t byte, std::string& out);
   const SerialFaultCounts& counts() const { return counts_; }
 

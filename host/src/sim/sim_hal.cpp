@@ -2,8 +2,8 @@
 // firmware core: step timer events, received bytes at the baud rate, and the main loop's poll().
 #include <algorithm>
 #include <array>
-#include <deque>
 #include <cstring>
+#include <deque>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -15,7 +15,7 @@
 namespace sim {
 namespace {
 
-constexpr uint64_t kPollCycles = kCpuHz / 20000;        // the main loop comes round every 50 µs
+constexpr uint64_t kPollCycles = kCpuHz / 20000;           // the main loop comes round every 50 µs
 constexpr uint64_t kWatchdogCycles = kCpuHz / 1000 * 250;  // about 250 ms
 constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
 
@@ -30,7 +30,8 @@ HostCoreChip* current = nullptr;  // the core is global, so is its chip
 class HostCoreChip : public Chip {
  public:
   explicit HostCoreChip(Platter& platter) : platter_(platter) {
-    if (current != nullptr) throw std::runtime_error("only one simulated firmware core per process");
+    if (current != nullptr)
+      throw std::runtime_error("only one simulated firmware core per process");
     current = this;
     eeprom_.fill(0xff);
     boot(false);
@@ -73,7 +74,8 @@ class HostCoreChip : public Chip {
   void set_estop(bool pressed) override { estop_ = pressed; }
   std::vector<uint8_t> eeprom() const override { return {eeprom_.begin(), eeprom_.end()}; }
   void load_eeprom(const std::vector<uint8_t>& bytes) override {
-    if (bytes.size() != eeprom_.size()) throw std::invalid_argument("an EEPROM image must have 1024 bytes");
+    if (bytes.size() != eeprom_.size())
+      throw std::invalid_argument("an EEPROM image must have 1024 bytes");
     std::copy(bytes.begin(), bytes.end(), eeprom_.begin());
   }
   uint32_t resets() const override { return resets_; }
@@ -101,7 +103,8 @@ class HostCoreChip : public Chip {
   int32_t encoder() const { return platter_.encoder_count(); }
   uint16_t pot() const { return pot_; }
   uint8_t* eeprom_at(uint16_t address, uint16_t length) {
-    if (uint32_t{address} + length > eeprom_.size()) throw std::out_of_range("EEPROM address out of range");
+    if (uint32_t{address} + length > eeprom_.size())
+      throw std::out_of_range("EEPROM address out of range");
     return eeprom_.data() + address;
   }
   void kick() {
@@ -156,7 +159,8 @@ class HostCoreChip : public Chip {
 };
 
 HostCoreChip& chip() {
-  if (current == nullptr) throw std::logic_error("the firmware core called hal without a simulated chip");
+  if (current == nullptr)
+    throw std::logic_error("the firmware core called hal without a simulated chip");
   return *current;
 }
 
@@ -170,28 +174,58 @@ std::unique_ptr<Chip> make_host_core_chip(Platter& platter) {
 
 namespace hal {
 
-void serial_write(const char* data, uint8_t len) { sim::chip().serial_write(data, len); }
-uint32_t millis() { return sim::chip().millis(); }
-void set_bridge_inputs(uint8_t in1_to_in4) { sim::chip().set_bridge(in1_to_in4); }
-void set_enable_duty(uint8_t ena, uint8_t enb) { sim::chip().set_duty(ena, enb); }
-void step_timer_start(uint32_t cycles) { sim::chip().timer_start(cycles); }
-void step_timer_stop() { sim::chip().timer_stop(); }
-bool home_active() { return sim::chip().home(); }
-bool estop_active() { return sim::chip().estop(); }
-int32_t encoder_count() { return sim::chip().encoder(); }
-uint16_t read_pot() { return sim::chip().pot(); }
+void serial_write(const char* data, uint8_t len) {
+  sim::chip().serial_write(data, len);
+}
+uint32_t millis() {
+  return sim::chip().millis();
+}
+void set_bridge_inputs(uint8_t in1_to_in4) {
+  sim::chip().set_bridge(in1_to_in4);
+}
+void set_enable_duty(uint8_t ena, uint8_t enb) {
+  sim::chip().set_duty(ena, enb);
+}
+void step_timer_start(uint32_t cycles) {
+  sim::chip().timer_start(cycles);
+}
+void step_timer_stop() {
+  sim::chip().timer_stop();
+}
+bool home_active() {
+  return sim::chip().home();
+}
+bool estop_active() {
+  return sim::chip().estop();
+}
+int32_t encoder_count() {
+  return sim::chip().encoder();
+}
+uint16_t read_pot() {
+  return sim::chip().pot();
+}
 void eeprom_read(uint16_t address, void* data, uint16_t length) {
   std::memcpy(data, sim::chip().eeprom_at(address, length), length);
 }
 void eeprom_write(uint16_t address, const void* data, uint16_t length) {
   std::memcpy(sim::chip().eeprom_at(address, length), data, length);
 }
-void watchdog_kick() { sim::chip().kick(); }
-bool reset_was_watchdog() { return sim::chip().was_watchdog(); }
-void restart() { throw sim::ChipRestart{false}; }
-void set_led(bool on) { (void)on; }  // the simulator shows nothing of the LED
+void watchdog_kick() {
+  sim::chip().kick();
+}
+bool reset_was_watchdog() {
+  return sim::chip().was_watchdog();
+}
+void restart() {
+  throw sim::ChipRestart{false};
+}
+void set_led(bool on) {
+  (void)on;
+}  // the simulator shows nothing of the LED
 // The simulator calls the core from one thread, so nothing can interrupt the main loop.
-uint8_t irq_save() { return 0; }
+uint8_t irq_save() {
+  return 0;
+}
 void irq_restore(uint8_t) {}
 
 }  // namespace hal

@@ -17,7 +17,9 @@ namespace {
 
 constexpr uint64_t kSliceCycles = kCpuHz / 2000;  // 0.5 ms: the history's resolution
 
-double seconds_of(uint64_t cycle) { return static_cast<double>(cycle) / kCpuHz; }
+double seconds_of(uint64_t cycle) {
+  return static_cast<double>(cycle) / kCpuHz;
+}
 
 }  // namespace
 
@@ -29,7 +31,8 @@ Simulator::Simulator(const SimOptions& options)
   if (!(options.speedup > 0 && options.speedup <= 1000)) {
     throw std::invalid_argument("the speed-up factor must be above 0 and at most 1000");
   }
-  if (options.unplug_for_s < 0) throw std::invalid_argument("the unplug duration must not be negative");
+  if (options.unplug_for_s < 0)
+    throw std::invalid_argument("the unplug duration must not be negative");
   options_.mechanical.seed = options.seed * 2 + 3;
   std::sort(options_.unplug_at_s.begin(), options_.unplug_at_s.end());
   std::sort(options_.reset_at_s.begin(), options_.reset_at_s.end());
@@ -43,8 +46,8 @@ Simulator::Simulator(const SimOptions& options)
   history_.record(0, platter_->platter_deg());
   if (options_.camera.enabled) {
     const SimCameraOptions& c = options_.camera;
-    camera_ = std::make_unique<VirtualCamera>(build_scene(c.scene), make_camera(options_.profile, c.settings),
-                                              c.settings, history_);
+    camera_ = std::make_unique<VirtualCamera>(
+        build_scene(c.scene), make_camera(options_.profile, c.settings), c.settings, history_);
     CameraServerOptions server = c.server;
     server.width = camera_->camera().width;
     server.height = camera_->camera().height;
@@ -207,7 +210,9 @@ SimStats Simulator::stats() const {
   return s;
 }
 
-uint16_t Simulator::camera_port() const { return server_ ? server_->port() : 0; }
+uint16_t Simulator::camera_port() const {
+  return server_ ? server_->port() : 0;
+}
 
 CameraServerCounts Simulator::camera_counts() const {
   return server_ ? server_->counts() : CameraServerCounts{};
@@ -248,7 +253,8 @@ void Simulator::load_eeprom() {
     return;
   }
   std::ifstream in(path, std::ios::binary);
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) throw std::runtime_error("cannot read the EEPROM image " + path);
   if (bytes.size() != kEepromBytes) {
     throw std::runtime_error("the EEPROM image " + path + " has " + std::to_string(bytes.size()) +
@@ -277,7 +283,9 @@ void Simulator::save_eeprom_locked() {
     }
   }
   std::remove(temp.c_str());
-  if (!eeprom_error_shown_) std::fprintf(stderr, "scanhost sim: cannot write the EEPROM image %s\n", options_.eeprom_file.c_str());
+  if (!eeprom_error_shown_)
+    std::fprintf(stderr, "scanhost sim: cannot write the EEPROM image %s\n",
+                 options_.eeprom_file.c_str());
   eeprom_error_shown_ = true;
 }
 

@@ -15,8 +15,8 @@
 
 #include "profile/machine_profile.h"
 #include "sim/camera_server.h"
-#include "sim/platter_physics.h"
 #include "sim/platter_history.h"
+#include "sim/platter_physics.h"
 #include "sim/render_camera.h"
 #include "sim/scene.h"
 #include "sim/serial_faults.h"
@@ -40,9 +40,9 @@ struct SimOptions {
   MechanicalFaults mechanical;
   SerialFaultRates serial;  // applied to both directions, each with its own counts
   uint64_t seed = 1;
-  std::string link;          // stable symbolic link to the pty ("" for none)
-  double speedup = 1;        // simulated seconds per wall-clock second
-  std::string firmware_elf;  // real-binary mode; "" runs the host-built core
+  std::string link;                 // stable symbolic link to the pty ("" for none)
+  double speedup = 1;               // simulated seconds per wall-clock second
+  std::string firmware_elf;         // real-binary mode; "" runs the host-built core
   std::vector<double> unplug_at_s;  // simulated times of USB unplugs...
   double unplug_for_s = 2;          // ...and how long each lasts
   std::vector<double> reset_at_s;   // simulated times of chip resets

@@ -28,7 +28,8 @@ class AvrChip : public Chip {
   void run_to(uint64_t end) override {
     while (board_.cycle() < end) {
       const uint64_t n = std::min<uint64_t>(end - board_.cycle(), kInputCycles);
-      if (!board_.run_for(n)) throw std::runtime_error("the simulated CPU stopped: " + board_.stop_reason());
+      if (!board_.run_for(n))
+        throw std::runtime_error("the simulated CPU stopped: " + board_.stop_reason());
       platter_.advance_to(board_.cycle());
       update_inputs();
     }
@@ -73,8 +74,9 @@ std::unique_ptr<Chip> make_avr_chip(const std::string& elf_path, Platter& platte
 namespace sim {
 
 std::unique_ptr<Chip> make_avr_chip(const std::string&, Platter&) {
-  throw std::runtime_error("this scanhost was built without libsimavr: --firmware is unavailable "
-                           "(install simavr libsimavr-dev libelf-dev and rebuild)");
+  throw std::runtime_error(
+      "this scanhost was built without libsimavr: --firmware is unavailable "
+      "(install simavr libsimavr-dev libelf-dev and rebuild)");
 }
 
 }  // namespace sim

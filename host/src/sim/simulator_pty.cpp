@@ -7,10 +7,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
-#include <chrono>
 #include <thread>
 
 namespace sim {
@@ -34,7 +34,8 @@ PtyMaster::PtyMaster(const std::string& link_path) : link_(link_path) {
   if (!link_.empty()) {
     struct stat st {};
     if (lstat(link_.c_str(), &st) == 0 && !S_ISLNK(st.st_mode)) {
-      throw std::runtime_error("--link " + link_ + " exists and is not a symbolic link: not replacing it");
+      throw std::runtime_error("--link " + link_ +
+                               " exists and is not a symbolic link: not replacing it");
     }
   }
   plug();
@@ -49,7 +50,8 @@ void PtyMaster::plug() {
   master_ = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (master_ < 0) fail("posix_openpt");
   char name[128];
-  if (grantpt(master_) != 0 || unlockpt(master_) != 0 || ptsname_r(master_, name, sizeof name) != 0) {
+  if (grantpt(master_) != 0 || unlockpt(master_) != 0 ||
+      ptsname_r(master_, name, sizeof name) != 0) {
     const int saved = errno;
     ::close(master_);
     master_ = -1;
@@ -116,7 +118,8 @@ std::string PtyMaster::read_available() {
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EIO) fail("reading " + device_);
+    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EIO)
+      fail("reading " + device_);
     return bytes;
   }
 }

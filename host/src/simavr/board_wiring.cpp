@@ -151,7 +151,8 @@ bool SimulatedBoard::input(Input input) const {
 void SimulatedBoard::apply_inputs(uint8_t bits) {
   for (uint8_t bit : kInputBits) {
     if ((bits & (1u << bit)) == 0) continue;
-    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), bit), (inputs_port_d_ >> bit) & 1);
+    avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), bit),
+                  (inputs_port_d_ >> bit) & 1);
   }
 }
 

@@ -227,7 +227,8 @@ std::vector<uint8_t> SimulatedBoard::eeprom() const {
 
 void SimulatedBoard::set_eeprom(const std::vector<uint8_t>& bytes) {
   if (bytes.empty() || bytes.size() > kEepromBytes) {
-    throw std::invalid_argument("an EEPROM image has 1 to " + std::to_string(kEepromBytes) + " bytes");
+    throw std::invalid_argument("an EEPROM image has 1 to " + std::to_string(kEepromBytes) +
+                                " bytes");
   }
   std::vector<uint8_t> copy = bytes;
   avr_eeprom_desc_t desc{};

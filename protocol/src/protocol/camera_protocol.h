@@ -9,13 +9,13 @@
 namespace proto {
 namespace camera {
 
-constexpr int kVersion = 1;                // the "v" field of every message
-constexpr uint16_t kDefaultPort = 47800;   // TCP port when none is configured
+constexpr int kVersion = 1;                        // the "v" field of every message
+constexpr uint16_t kDefaultPort = 47800;           // TCP port when none is configured
 constexpr const char* kDefaultBind = "127.0.0.1";  // servers bind to loopback unless told
 
-constexpr size_t kMaxRequestBytes = 4096;     // one request line, newline included
-constexpr size_t kMaxHeaderBytes = 262144;    // one reply header line (metadata may carry a mask)
-constexpr size_t kImageBytesCeiling = 64u << 20;   // no image may ever be larger (64 MiB)
+constexpr size_t kMaxRequestBytes = 4096;   // one request line, newline included
+constexpr size_t kMaxHeaderBytes = 262144;  // one reply header line (metadata may carry a mask)
+constexpr size_t kImageBytesCeiling = 64u << 20;     // no image may ever be larger (64 MiB)
 constexpr size_t kDefaultMaxImageBytes = 32u << 20;  // what either end accepts by default
 
 constexpr uint32_t kConnectTimeoutMs = 3000;   // client: TCP connect
@@ -29,7 +29,7 @@ constexpr const char* kOpInfo = "info";
 constexpr const char* kOpCapture = "capture";
 
 // Error codes of a reply with "ok": false.
-constexpr const char* kErrBadRequest = "bad_request";        // not JSON, missing field, bad type
+constexpr const char* kErrBadRequest = "bad_request";  // not JSON, missing field, bad type
 constexpr const char* kErrUnsupportedVersion = "unsupported_version";
 constexpr const char* kErrUnknownOp = "unknown_op";
 constexpr const char* kErrBadToken = "bad_token";            // token missing or wrong

@@ -6,7 +6,9 @@ namespace {
 constexpr int64_t kInt32Max = 2147483647LL;
 constexpr int64_t kInt32Min = -2147483647LL - 1;
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 // Parses sign and integer digits; advances *i. Digits are capped so the value cannot overflow.
 bool parse_sign_and_digits(const char* s, uint8_t len, uint8_t* i, bool* negative, int64_t* value) {

@@ -27,7 +27,15 @@ int main(void) {
   UBRR0 = 16;
   UCSR0B = _BV(TXEN0) | _BV(RXEN0);
   UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);
-  put('@'); put('p'); put(' '); put('m'); put('c'); put('u'); put('s'); put('r'); put('=');
+  put('@');
+  put('p');
+  put(' ');
+  put('m');
+  put('c');
+  put('u');
+  put('s');
+  put('r');
+  put('=');
   put_hex(mcusr);
   put('\n');
 
