@@ -55,11 +55,14 @@ TEST(ScanCommand, ScansIntoTheFolderWithALogAndASummary) {
   EXPECT_TRUE(fs::is_regular_file(dir / "images/0007.jpg"));
 }
 
+// A homed scan resumed on a board that restarted (a new board: an UNO resets when its port is
+// opened) homes again before the next shot.
 TEST(ScanCommand, InterruptedScanSaysHowToResumeAndResumeFinishesIt) {
   const fs::path dir = fresh_dir("resume");
   fakes::FakeTurntable board;
-  const Outcome first =
-      scan(request(dir, 8), board, {}, [&] { return fs::exists(dir / "images/0003.jpg"); });
+  app::ScanRequest homed = request(dir, 8);
+  homed.home = true;
+  const Outcome first = scan(homed, board, {}, [&] { return fs::exists(dir / "images/0003.jpg"); });
   ASSERT_EQ(first.status, 130) << first.err;
   EXPECT_NE(first.out.find("scan interrupted: 4/8"), std::string::npos) << first.out;
   EXPECT_NE(first.out.find("scanhost scan --resume " + dir.string()), std::string::npos)
@@ -78,6 +81,7 @@ TEST(ScanCommand, InterruptedScanSaysHowToResumeAndResumeFinishesIt) {
   const Outcome second = scan(resume, board2);
   ASSERT_EQ(second.status, 0) << second.err;
   EXPECT_NE(second.out.find("scan complete: 8/8"), std::string::npos) << second.out;
+  EXPECT_NE(second.out.find("homing again"), std::string::npos) << second.out;
 
   const std::string journal = read_text(dir / "journal.jsonl");
   fakes::FakeTurntable board3;
@@ -86,6 +90,33 @@ TEST(ScanCommand, InterruptedScanSaysHowToResumeAndResumeFinishesIt) {
   EXPECT_NE(third.out.find("nothing to do"), std::string::npos);
   EXPECT_EQ(read_text(dir / "journal.jsonl"), journal);
   EXPECT_EQ(board3.commands_seen(), 0) << "a complete folder is not even connected to";
+}
+
+// Without --home the scan's angles are wherever the platter stood when it began: a board that
+// restarted since cannot find them again, and the resume is refused with the folder unchanged.
+TEST(ScanCommand, ResumeOnARestartedBoardOfAnUnhomedScanIsRefused) {
+  const fs::path dir = fresh_dir("resume-unhomed");
+  fakes::FakeTurntable board;
+  ASSERT_EQ(
+      scan(request(dir, 8), board, {}, [&] { return fs::exists(dir / "images/0002.jpg"); }).status,
+      130);
+  const std::string journal = read_text(dir / "journal.jsonl");
+  app::ScanRequest resume;
+  resume.resume = dir.string();
+  resume.no_reconstruct = true;
+  fakes::FakeTurntable restarted;
+  const Outcome refused = scan(resume, restarted);
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("did not start at the home switch"), std::string::npos) << refused.err;
+  EXPECT_EQ(read_text(dir / "journal.jsonl"), journal);
+  EXPECT_EQ(restarted.moves_executed(), 0);
+
+  // The same board, never restarted (an UNO with its auto-reset cut): it answers the session of
+  // the last shot, so its angles are still the scan's and the scan goes on without homing.
+  const Outcome continued = scan(resume, board);
+  ASSERT_EQ(continued.status, 0) << continued.err;
+  EXPECT_NE(continued.out.find("scan complete: 8/8"), std::string::npos) << continued.out;
+  EXPECT_EQ(continued.out.find("homing again"), std::string::npos) << continued.out;
 }
 
 TEST(ScanCommand, CameraThatNeverAnswersExitsNonZeroKeepingTheFolder) {

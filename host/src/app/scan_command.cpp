@@ -196,7 +196,22 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     table_options.tolerance_deg = c.motion.position_tolerance_deg;
     table_options.stop_requested = stop;
     capture::Turntable turntable(std::move(parts.link), table_options);
-    const std::string identity = turntable.connect();
+    const bool resuming = folder && !folder->shots().empty();
+    const std::string identity =
+        turntable.connect(resuming ? folder->shots().back().board_session : 0);
+    const bool frame_lost = resuming && !turntable.session_continued();
+    if (frame_lost && !folder->manifest().homed) {
+      err << "scanhost scan: the board restarted since shot " << folder->next_index() - 1
+          << " was taken (an UNO resets when its port is opened), so it no longer knows the "
+             "platter's angle, and this scan did not start at the home switch: its remaining "
+             "shots cannot be taken at the scan's angles. The folder is unchanged. Start a new "
+             "scan, with --home so that a resume can find the angles again.\n";
+      return 1;
+    }
+    if (frame_lost) {
+      out << "the board restarted since shot " << folder->next_index() - 1
+          << ": homing again, so the remaining shots are at the scan's angles\n";
+    }
     if (!folder) {
       scanfolder::ScanManifest manifest;
       manifest.images = c.images;
@@ -207,6 +222,7 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
       manifest.board = identity;
       manifest.profile = profile_json(machine, c.profile);
       manifest.created = scanfolder::utc_timestamp(std::chrono::system_clock::now());
+      manifest.homed = c.motion.home;
       folder = scanfolder::ScanFolder::create(
           request.out.empty() ? dated_folder() : fs::path(request.out), manifest);
     }
@@ -222,7 +238,9 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
     options.checks = {c.shots.min_sharpness_ratio, c.shots.min_level, c.shots.max_level,
                       c.shots.max_clipped};
     options.spin_rpm = c.motion.spin_rpm;
-    options.home = c.motion.home;
+    // A resumed homed scan homes again unless the board kept its session.
+    options.home = folder->manifest().homed ? (c.motion.home || !resuming || frame_lost)
+                                            : c.motion.home && !resuming;
     options.stop_requested = stop;
     int taken = 0;
     options.on_shot = [&](const scanfolder::ScanFolder& f, double seconds) {

@@ -28,10 +28,11 @@ void settle(int ms, const ScanOptions& options) {
 }
 
 // Triggers up to 1 + reshoots times until a shot passes the checks, then commits it.
-void shoot(scanfolder::ScanFolder& folder, camera::Camera& camera, ShotChecker& checker,
-           const ScanOptions& options, double commanded, std::optional<double> reported,
-           ScanSummary& summary) {
+void shoot(scanfolder::ScanFolder& folder, const Turntable& turntable, camera::Camera& camera,
+           ShotChecker& checker, const ScanOptions& options, double commanded,
+           std::optional<double> reported, ScanSummary& summary) {
   scanfolder::ShotRecord record;
+  record.board_session = turntable.session();
   record.index = folder.next_index();
   record.commanded_deg = commanded;
   record.reported_deg = reported;
@@ -94,7 +95,7 @@ void capture_stepped(scanfolder::ScanFolder& folder, Turntable& turntable, camer
     start = Clock::now();
     settle(options.settle_ms, options);
     summary.phases.settle += since(start);
-    shoot(folder, camera, checker, options, commanded, reported, summary);
+    shoot(folder, turntable, camera, checker, options, commanded, reported, summary);
     options.on_shot(folder, since(run_start));
   }
 }
@@ -128,7 +129,7 @@ void capture_continuous(scanfolder::ScanFolder& folder, Turntable& turntable,
     try {
       ScanOptions once = options;
       once.reshoots = 0;  // the platter moves on: a failed shot waits for the next turn
-      shoot(folder, camera, checker, once, target, *position, summary);
+      shoot(folder, turntable, camera, checker, once, target, *position, summary);
       options.on_shot(folder, since(run_start));
     } catch (const ShotFailed& e) {
       ++summary.reshoots;

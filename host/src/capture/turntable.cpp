@@ -54,12 +54,21 @@ int Turntable::retransmissions() const {
 
 // Nothing has moved yet, so a port that vanishes while connecting is only waited for (no
 // re-homing); until it vanished once, a port that cannot be opened is an error at once.
-std::string Turntable::connect() {
+std::string Turntable::connect(uint16_t continued_session) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(options_.reconnect_timeout_ms);
   bool vanished = false;
   for (;;) {
     try {
       open_client();
+      if (continued_session != 0) {
+        session_ = continued_session;
+        try {
+          session_continued_ = !session_lost();
+        } catch (const board::BoardError&) {  // a firmware without SESSION cannot prove it
+          session_continued_ = false;
+        }
+        if (session_continued_) return identity_;
+      }
       claim_session();
       return identity_;
     } catch (const serial::PortVanished&) {

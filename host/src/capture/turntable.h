@@ -48,8 +48,13 @@ class Turntable {
  public:
   Turntable(std::unique_ptr<Link> link, TurntableOptions options);
 
-  // Opens the link and greets the board; returns its identity ("fw=... proto=...").
-  std::string connect();
+  // Opens the link and greets the board; returns its identity ("fw=... proto=..."). With
+  // `continued_session` (a resumed scan's last one) a board that still holds that id keeps it:
+  // it has not restarted, so its angles are the scan's (session_continued()).
+  std::string connect(uint16_t continued_session = 0);
+  bool session_continued() const { return session_continued_; }
+  // The session id the board holds now; 0 when its firmware has none.
+  uint16_t session() const { return session_; }
   // Moves to `deg` (absolute, not wrapped) and waits for `@done`; returns the reported angle.
   // Throws Interrupted, board::BoardError, board::ProtocolError, serial::SerialError.
   double move_to(double deg);
@@ -107,7 +112,8 @@ class Turntable {
   int resets_ = 0;
   int retransmissions_before_ = 0;  // of clients replaced by a reconnect
   uint16_t session_ = 0;            // 0: none claimed (yet, or the firmware has no SESSION)
-  bool home_asked_ = false;         // HOME was sent: the angles are (or will be) the switch's
+  bool home_asked_ = false;
+  bool session_continued_ = false;  // HOME was sent: the angles are (or will be) the switch's
 };
 
 }  // namespace capture

@@ -23,7 +23,8 @@ json manifest_to_json(const ScanManifest& m) {
               {"camera", m.camera},
               {"board", m.board},
               {"machine_profile", m.profile},
-              {"created", m.created}};
+              {"created", m.created},
+              {"homed", m.homed}};
 }
 
 ScanManifest manifest_from_json(const json& j) {
@@ -49,6 +50,7 @@ ScanManifest manifest_from_json(const json& j) {
   m.board = j.value("board", std::string());
   m.profile = j.value("machine_profile", json());
   m.created = j.value("created", std::string());
+  m.homed = j.value("homed", false);
   return m;
 }
 
@@ -76,7 +78,8 @@ json record_to_json(const ShotRecord& r) {
               {"attempts", r.attempts},
               {"rejected", r.rejected},
               {"camera", r.camera},
-              {"sha256", r.sha256}};
+              {"sha256", r.sha256},
+              {"board_session", r.board_session}};
 }
 
 ShotRecord record_from_json(const json& j) {
@@ -101,6 +104,7 @@ ShotRecord record_from_json(const json& j) {
   r.rejected = j.value("rejected", std::vector<std::string>());
   r.camera = j.value("camera", std::string());
   r.sha256 = j.value("sha256", std::string());
+  r.board_session = j.value("board_session", 0);
   return r;
 }
 

@@ -26,6 +26,9 @@ struct ScanManifest {
   nlohmann::json profile;     // the machine profile in use
   nlohmann::json intrinsics;  // scanfolder::CameraIntrinsics as JSON when known, else null
   std::string created;        // UTC, ISO 8601
+  // The angles are the home switch's (the first run homed): a resume on a board that restarted
+  // homes again. Without it only a board that kept its session (it did not restart) resumes.
+  bool homed = false;
   // The turntable angle of shot `index`: start + direction * index * 360 / N (not wrapped).
   double commanded_deg(int index) const;
 };
@@ -43,6 +46,9 @@ struct ShotRecord {
   std::vector<std::string> rejected;  // why the earlier attempts were not kept
   std::string camera;
   std::string sha256;  // of the image file; empty when the folder was made by hand
+  // The board's session id (SESSION) when the shot was taken; 0: unknown. A board that answers
+  // the last shot's id has not restarted since, and its angles are still the scan's.
+  int board_session = 0;
 };
 
 nlohmann::json manifest_to_json(const ScanManifest& manifest);
