@@ -5,6 +5,10 @@
 // background left after DBSCAN. The scan is calibrated from the true ring (as `scanhost calibrate`
 // once per machine, then every scan is posed from its commanded angles): this judges the dense
 // stage, not the uncalibrated mapper's ~1° angle errors (tests/sfm/sim_scan_test.cpp).
+//
+// And a user's quick scan, uncalibrated, 24 shots at 640x480: the platter, cut by the turntable's
+// geometry, leaves the cloud entirely (it used to stay, nearly half the cloud, when a guess at the
+// platter's plane found it no wider than the bunny).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +16,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "cloud/ply.h"
+#include "colmap/model.h"
+#include "evaluation/ground_truth_accuracy.h"
 #include "pipeline/reconstruction.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
@@ -57,6 +64,49 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   // bunny (a stray point or two of ~20,000; what is left of a backdrop or a platter is hundreds).
   // Measured 0 and 1 such points (dense runs are not repeatable: COLMAP's sparse points differ).
   EXPECT_LE(truth["far_ratio"].get<double>(), 5e-4) << out.str();
+  std::cout << out.str().substr(out.str().rfind("dense ("));
+}
+
+TEST(DenseBunny, AQuickUncalibratedScanLeavesNoPlatter) {
+  SFM_REQUIRE_COLMAP();
+  const fs::path bunny = sfm_test::bunny_mesh();
+  if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
+  const fs::path scan = fs::temp_directory_path() / "dense-bunny-quick-scan";
+  fs::remove_all(scan);
+  sfm_test::SimScanOptions options;
+  options.shots = 24;
+  options.width = 640;
+  options.object = sim::ObjectKind::kBunny;
+  options.bunny_ply = bunny;
+  options.ground_truth = true;
+  sfm_test::write_sim_scan(scan, options);
+
+  std::ostringstream out, err;
+  pipeline::ReconstructCommand reconstruct;
+  reconstruct.input = scan;
+  reconstruct.uncalibrated = true;
+  ASSERT_EQ(pipeline::run_reconstruct(reconstruct, out, err), 0) << out.str() << err.str();
+  const nlohmann::json metrics =
+      nlohmann::json::parse(std::ifstream(scan / "reconstruction" / "metrics.json"));
+  const nlohmann::json& platter = metrics["dense"]["platter"];
+  ASSERT_TRUE(platter.is_object()) << out.str();
+  EXPECT_TRUE(platter["refined"].get<bool>()) << platter.dump();
+  EXPECT_GT(platter["removed_below"].get<size_t>(), 1000u) << platter.dump();
+  // The bound: at most 0.1 % of the cleaned points beyond 5 τ of the true mesh.
+  EXPECT_LE(metrics["ground_truth"]["far_ratio"].get<double>(), 1e-3) << out.str();
+
+  // No point below the platter's top: in the platter frame (mm) the top is z = 0; the alignment
+  // of the camera centres is good to a small fraction of a millimetre.
+  const auto truth = evaluation::read_scan_ground_truth(scan);
+  ASSERT_TRUE(truth);
+  const evaluation::GroundTruthFit fit = evaluation::fit_to_ground_truth(
+      colmap::read_binary_model(scan / "reconstruction" / "sparse"), *truth);
+  size_t below = 0;
+  for (const Eigen::Vector3f& p :
+       cloud::read_ply_cloud(scan / "reconstruction" / "cloud.ply").points) {
+    below += fit.alignment.apply(p.cast<double>()).z() < -0.5;
+  }
+  EXPECT_EQ(below, 0u) << out.str();
   std::cout << out.str().substr(out.str().rfind("dense ("));
 }
 

@@ -11,6 +11,11 @@
 #include "sim/scene.h"
 
 namespace sfm_test {
+namespace {
+
+constexpr double kCameraDistanceMm = 480, kCameraHeightMm = 160;
+
+}  // namespace
 
 SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& scan_options) {
   const int shots = scan_options.shots;
@@ -25,7 +30,7 @@ SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& 
   }
   sim::PinholeCamera camera =
       sim::PinholeCamera().resized(scan_options.width, scan_options.width * 3 / 4);
-  camera.world_from_camera = sim::turntable_camera_pose(480, 160, 70);
+  camera.world_from_camera = sim::turntable_camera_pose(kCameraDistanceMm, kCameraHeightMm, 70);
   std::filesystem::create_directories(root / "images");
   std::ofstream journal(root / "journal.jsonl");
   SimScan scan;
@@ -74,8 +79,15 @@ SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& 
     par << ' ' << t.x() << ' ' << t.y() << ' ' << t.z() << '\n';
   }
   if (!par.flush()) throw std::runtime_error((root / "truth_par.txt").string() + ": failed");
-  std::ofstream(root / "scan.json")
-      << nlohmann::json{{"format", 1}, {"images", shots}, {"camera", scan.camera}}.dump();
+  // The machine as `scanhost scan` records it: the platter cut finds the platter from this.
+  const nlohmann::json machine = {{"camera_distance_mm", kCameraDistanceMm},
+                                  {"camera_height_mm", kCameraHeightMm},
+                                  {"platter_diameter_mm", options.platter_diameter_mm}};
+  std::ofstream(root / "scan.json") << nlohmann::json{
+      {"format", 2},
+      {"images", shots},
+      {"intrinsics", scan.camera},
+      {"machine_profile", machine}}.dump();
   if (!journal.flush()) throw std::runtime_error((root / "journal.jsonl").string() + ": failed");
   return scan;
 }

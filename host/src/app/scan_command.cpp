@@ -63,6 +63,7 @@ nlohmann::json profile_json(const profile::MachineProfile& p, const fs::path& pa
           {"settle_ms", p.settle_ms},
           {"camera_distance_mm", p.camera_distance_mm},
           {"camera_height_mm", p.camera_height_mm},
+          {"platter_diameter_mm", p.platter_diameter_mm},
           {"max_object_diameter_mm", p.max_object_diameter_mm},
           {"max_object_height_mm", p.max_object_height_mm}};
 }

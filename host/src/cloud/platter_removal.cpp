@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 namespace cloud {
 
 namespace {
@@ -110,6 +112,116 @@ PointCloud remove_platter(const PointCloud& cloud, const Eigen::Vector3f& up,
     step->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     step->detail = detail;
   }
+  return kept;
+}
+
+PointCloud remove_platter_at(const PointCloud& cloud, const PlatterGeometry& g,
+                             const PlatterGeometryOptions& options, PlatterCut* cut,
+                             CleanStep* step) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!(g.up.norm() > 0) || !(g.unit_mm > 0) || !(g.radius > 0)) {
+    throw std::invalid_argument("platter: the geometry has no axis, scale or radius");
+  }
+  const Eigen::Vector3f up = g.up.normalized();
+  const double unit = g.unit_mm;
+  std::vector<float> heights(cloud.size()), radial(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3f d = cloud.points[i] - g.centre;
+    heights[i] = up.dot(d);
+    radial[i] = (d - heights[i] * up).norm();
+  }
+
+  // The top: the densest bin within the search window, among the points over the platter.
+  PlatterCut result;
+  result.normal = up;
+  result.expected_height = up.dot(g.centre);
+  const double window = options.search_mm * unit, bin = options.bin_mm * unit;
+  const size_t bins = static_cast<size_t>(std::ceil(2 * window / bin));
+  std::vector<size_t> counts(bins, 0);
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    if (radial[i] > g.radius || std::abs(heights[i]) >= window) continue;
+    ++counts[std::min(bins - 1, static_cast<size_t>((heights[i] + window) / bin))];
+  }
+  // The top as a plane: fitted to the points in the peak's band (a tilted top crosses the band
+  // as a strip, which still gives its slope), its normal free within max_tilt_deg of the axis,
+  // then refitted to the points within three spreads of that plane.
+  Eigen::Vector3f normal = up;
+  Eigen::Vector3f origin = g.centre;
+  double spread = 0;
+  const size_t peak =
+      static_cast<size_t>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+  std::vector<size_t> sorted = counts;
+  std::nth_element(sorted.begin(), sorted.begin() + bins / 2, sorted.end());
+  const double median = std::max<double>(1, static_cast<double>(sorted[bins / 2]));
+  if (counts[peak] >= options.min_contrast * median && counts[peak] >= 10) {
+    const double guess = -window + (static_cast<double>(peak) + 0.5) * bin;
+    double reach = 2 * bin;  // the first pass: the peak's band (a tilted top crosses it too)
+    for (int pass = 0; pass < 2; ++pass) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      std::vector<Eigen::Vector3d> near;
+      for (size_t i = 0; i < cloud.size(); ++i) {
+        if (radial[i] > g.radius) continue;
+        const double d = pass == 0 ? heights[i] - guess : normal.dot(cloud.points[i] - origin);
+        if (std::abs(d) > reach) continue;
+        near.push_back(cloud.points[i].cast<double>());
+        sum += near.back();
+      }
+      if (near.size() < 10) break;
+      const Eigen::Vector3d mean = sum / static_cast<double>(near.size());
+      Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+      for (const Eigen::Vector3d& p : near) scatter += (p - mean) * (p - mean).transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+      Eigen::Vector3f fitted = eigen.eigenvectors().col(0).cast<float>();
+      if (fitted.dot(up) < 0) fitted = -fitted;
+      if (std::acos(std::min(1.0f, fitted.dot(up))) > options.max_tilt_deg * M_PI / 180) break;
+      normal = fitted;
+      origin = mean.cast<float>();
+      spread = std::sqrt(std::max(0.0, eigen.eigenvalues()(0) / static_cast<double>(near.size())));
+      reach = std::max(2 * bin, 3 * spread);
+      result.refined = true;
+    }
+  }
+  if (!result.refined) {  // no top where the machine puts it: the geometry is not this cloud's
+    if (step) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "no plane within %.0f mm of where the turntable puts the platter's top (%.4g)",
+                    options.search_mm, result.expected_height);
+      *step = {"platter", cloud.size(), cloud.size(), 0, text};
+    }
+    if (cut) *cut = result;
+    return cloud;
+  }
+  const double margin = std::max(options.margin_sigmas * spread, options.min_margin_mm * unit);
+  const double outside_radius = g.radius + options.rim_margin_mm * unit;
+  std::vector<uint8_t> keep(cloud.size(), 1);
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    if (normal.dot(cloud.points[i] - origin) <= margin) {
+      keep[i] = 0, ++result.below;
+    } else if (radial[i] > outside_radius) {
+      keep[i] = 0, ++result.outside;
+    }
+  }
+  const double top = up.dot(origin - g.centre);
+  const double cut_above = top + margin;
+  result.normal = normal;
+  result.height = result.expected_height + top;
+  result.cut = result.expected_height + cut_above;
+  PointCloud kept = cloud.select(keep);
+  if (step) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "platter from the turntable: top at %.4g (expected %.4g, %+.1f mm), cut at "
+                  "%.4g; %zu on or below it, %zu beyond the platter's radius",
+                  result.height, result.expected_height, top / unit, result.cut, result.below,
+                  result.outside);
+    step->name = "platter";
+    step->before = cloud.size();
+    step->after = kept.size();
+    step->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    step->detail = text;
+  }
+  if (cut) *cut = result;
   return kept;
 }
 

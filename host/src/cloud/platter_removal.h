@@ -1,7 +1,11 @@
 // The turntable's platter in a fused cloud. Its top is textured and turns with the object, so the
-// masks keep it and DBSCAN cannot drop it: the object stands on it, one cluster. It is the densest
-// plane across the turntable axis, at the object's foot, wider than the object, seen only from the
-// cameras' side; the platter step cuts that plane and everything below it.
+// masks keep it and DBSCAN cannot drop it: the object stands on it, one cluster.
+//
+// With the turntable's geometry (remove_platter_at) the plane is where the machine puts it: across
+// the ring's axis, the profile's camera height below the ring, refined to the densest plane
+// within a few millimetres of there; everything on or below it, and everything beyond the
+// platter's radius from the axis, is cut. Without it (remove_platter) the plane is guessed: the
+// densest plane across the axis, wider than what stands on it.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,5 +30,40 @@ struct PlatterOptions {
 // `step` (may be null) gets "platter", the counts and the cut.
 PointCloud remove_platter(const PointCloud& cloud, const Eigen::Vector3f& up,
                           const PlatterOptions& options, CleanStep* step);
+
+// The platter as the turntable's geometry gives it, in the cloud's frame and units.
+struct PlatterGeometry {
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();  // on the axis, at the expected platter top
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();     // the axis, towards the cameras
+  float radius = 0;                                  // the platter's
+  float unit_mm = 1;                                 // cloud units per millimetre
+};
+
+struct PlatterGeometryOptions {
+  double search_mm = 15;     // the top may lie this far from the expected height
+  double bin_mm = 0.5;       // height histogram bin
+  double min_contrast = 4;   // the top's bin holds this many times the window's median bin
+  double margin_sigmas = 3;  // the cut lies this many spreads of the top's points above it
+  double min_margin_mm = 1;  // and at least this far above it
+  double rim_margin_mm = 2;  // points this far beyond the platter's radius are cut
+  double max_tilt_deg = 2;   // the top may lean this far off the axis (a warped or tilted disc)
+};
+
+// What remove_platter_at cut, for the log and metrics.json.
+struct PlatterCut {
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();  // of the top cut (the axis, or its own)
+  double expected_height = 0;                         // along the axis, from the geometry
+  double height = 0;                                  // the top found, on the axis
+  bool refined = false;  // a plane stood out near the expected height (else nothing is cut)
+  double cut = 0;        // on the axis: points up to this far above the top were removed
+  size_t below = 0, outside = 0;
+};
+
+// The cloud without the platter of `geometry`; `cut` and `step` (may be null) say what went.
+// When no plane stands out within search_mm of the expected top (a profile that is not this
+// machine's), the cloud comes back whole with cut->refined false.
+PointCloud remove_platter_at(const PointCloud& cloud, const PlatterGeometry& geometry,
+                             const PlatterGeometryOptions& options, PlatterCut* cut,
+                             CleanStep* step);
 
 }  // namespace cloud

@@ -7,6 +7,6 @@ add_library(scanhost_pipeline STATIC
   dense_stage.cpp metrics_json.cpp reconstruction.cpp workspace.cpp)
 target_include_directories(scanhost_pipeline PUBLIC ${SCANHOST_SRC})
 target_compile_definitions(scanhost_pipeline PRIVATE SCANNER_DEFAULT_PROFILE="${MACHINE_PROFILE}")
-target_link_libraries(scanhost_pipeline PUBLIC scanhost_sfm scanhost_mvs scanhost_cloud
+target_link_libraries(scanhost_pipeline PUBLIC scanhost_sfm scanhost_mvs scanhost_cloud scanhost_profile
   scanhost_evaluation scanhost_scanfolder PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   opencv_core opencv_imgcodecs)

@@ -14,23 +14,42 @@ double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The turntable axis, pointing to the cameras' side (they look down on the platter, which is seen
-// only from above): the normal of the camera ring, signed against the mean viewing direction.
-// Nothing when the registered cameras do not span a ring.
-std::optional<Eigen::Vector3f> platter_up(const colmap::Model& model) {
+// The camera ring with its axis pointing up, to the cameras' side of the platter. The cameras
+// stand upright, so their images' up direction (-y of the camera) gives the sign; their viewing
+// direction would not (a turntable camera looks nearly level, and the self-calibration trades
+// its tilt for the principal point). Nothing when the registered cameras do not span a ring.
+std::optional<geometry::RingFit> camera_ring(const colmap::Model& model) {
   std::vector<Eigen::Vector3d> centres;
-  Eigen::Vector3d forward = Eigen::Vector3d::Zero();
+  Eigen::Vector3d image_up = Eigen::Vector3d::Zero();
   for (const auto& [id, image] : model.images) {
     centres.push_back(image.center());
-    forward += image.rotation.conjugate() * Eigen::Vector3d::UnitZ();
+    image_up += image.rotation.conjugate() * -Eigen::Vector3d::UnitY();
   }
   if (centres.size() < 3) return std::nullopt;
   try {
-    const Eigen::Vector3d axis = geometry::fit_ring(centres).axis;
-    return (forward.dot(axis) > 0 ? -axis : axis).cast<float>();
+    geometry::RingFit ring = geometry::fit_ring(centres);
+    if (image_up.dot(ring.axis) < 0) ring.axis = -ring.axis;
+    return ring;
   } catch (const std::invalid_argument&) {
     return std::nullopt;
   }
+}
+
+// The platter in the model's frame: the ring's radius is the camera distance, so it gives the
+// scale; the platter's top lies the camera height below the ring's centre.
+cloud::PlatterGeometry platter_geometry(const geometry::RingFit& ring,
+                                        const TurntableGeometry& machine) {
+  cloud::PlatterGeometry g;
+  const double unit = ring.radius / machine.camera_distance_mm;
+  g.up = ring.axis.cast<float>();
+  g.centre = (ring.center - ring.axis * machine.camera_height_mm * unit).cast<float>();
+  g.radius = static_cast<float>(machine.platter_diameter_mm / 2 * unit);
+  g.unit_mm = static_cast<float>(unit);
+  return g;
+}
+
+bool usable(const std::optional<TurntableGeometry>& t) {
+  return t && t->camera_distance_mm > 0 && t->camera_height_mm > 0 && t->platter_diameter_mm > 0;
 }
 
 mvs::StereoOptions stereo_options(const DenseOptions& o) {
@@ -64,15 +83,28 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   result.stages = std::move(stereo.stages);
 
   const auto clean_start = std::chrono::steady_clock::now();
-  const std::optional<Eigen::Vector3f> up =
-      o.remove_platter ? platter_up(colmap::read_binary_model(o.workspace / "sparse"))
+  const std::optional<geometry::RingFit> ring =
+      o.remove_platter ? camera_ring(colmap::read_binary_model(o.workspace / "sparse"))
                        : std::nullopt;
   std::optional<cloud::CleanStep> platter;
   const cloud::PointCloud cleaned = [&] {
-    if (!up) return cloud::clean(stereo.cloud, o.clean, &result.clean);
+    if (!ring) return cloud::clean(stereo.cloud, o.clean, &result.clean);
     platter.emplace();
-    return cloud::clean(cloud::remove_platter(stereo.cloud, *up, o.platter, &*platter), o.clean,
-                        &result.clean);
+    std::string why = "no turntable geometry";
+    if (usable(o.turntable)) {
+      cloud::PlatterCut cut;
+      cloud::PointCloud rest = cloud::remove_platter_at(
+          stereo.cloud, platter_geometry(*ring, *o.turntable), o.platter_at, &cut, &*platter);
+      if (cut.refined) {
+        result.platter = cut;
+        return cloud::clean(rest, o.clean, &result.clean);
+      }
+      why = platter->detail + " (check the profile's [camera] distance_mm and height_mm)";
+    }
+    const cloud::PointCloud rest =
+        cloud::remove_platter(stereo.cloud, ring->axis.cast<float>(), o.platter, &*platter);
+    platter->detail = why + ": guessed, " + platter->detail;
+    return cloud::clean(rest, o.clean, &result.clean);
   }();
   if (platter) result.clean.steps.insert(result.clean.steps.begin(), *platter);
   result.stages.push_back({"dense_cleanup", since(clean_start), {}});

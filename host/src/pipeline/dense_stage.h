@@ -16,6 +16,14 @@
 
 namespace pipeline {
 
+// Where the machine holds the camera and how large its platter is (the machine profile's
+// [camera] and [platter]): with the ring of the sparse model they put the platter in the cloud.
+struct TurntableGeometry {
+  double camera_distance_mm = 0;  // from the rotation axis to the lens
+  double camera_height_mm = 0;    // above the platter's top
+  double platter_diameter_mm = 0;
+};
+
 struct DenseOptions {
   std::filesystem::path workspace;  // holds sparse/ and, when masks were made, masks/
   std::filesystem::path image_dir;  // the images the sparse model names
@@ -24,6 +32,9 @@ struct DenseOptions {
   // Cut the turntable's platter (cloud/platter_removal.h) before the cleanup; the axis and the
   // cameras' side come from the sparse model's camera ring. Off for data sets shot without one.
   bool remove_platter = false;
+  // The platter cut by the machine's geometry when known; else by the densest plane (guessed).
+  std::optional<TurntableGeometry> turntable;
+  cloud::PlatterGeometryOptions platter_at;
   cloud::PlatterOptions platter;
   cloud::CleanOptions clean;
   int fusion_min_pixels = 5;  // stereo_fusion's min_num_pixels (COLMAP's default)
@@ -39,8 +50,9 @@ struct DenseResult {
   mvs::MvsSummary mvs;  // CPU engine only
   size_t fused_points = 0;
   cloud::CleanReport clean;
-  std::vector<colmap::StageTiming> stages;  // every stage, COLMAP's and the project's
-  std::filesystem::path cloud;              // <workspace>/cloud.ply
+  std::optional<cloud::PlatterCut> platter;  // the cut by the turntable's geometry
+  std::vector<colmap::StageTiming> stages;   // every stage, COLMAP's and the project's
+  std::filesystem::path cloud;               // <workspace>/cloud.ply
   std::optional<std::filesystem::path> mesh;
   double seconds = 0;
 };

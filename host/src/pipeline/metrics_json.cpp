@@ -30,6 +30,17 @@ json dense_json(const DenseResult& r) {
   for (const auto& stage : r.stages) {
     dense["stages"].push_back({{"name", stage.name}, {"seconds", stage.seconds}});
   }
+  if (r.platter) {
+    const cloud::PlatterCut& p = *r.platter;
+    dense["platter"] = {{"source", "turntable geometry"},
+                        {"normal", {p.normal.x(), p.normal.y(), p.normal.z()}},
+                        {"expected_height", p.expected_height},
+                        {"height", p.height},
+                        {"refined", p.refined},
+                        {"cut_height", p.cut},
+                        {"removed_below", p.below},
+                        {"removed_outside", p.outside}};
+  }
   return dense;
 }
 

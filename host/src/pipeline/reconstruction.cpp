@@ -12,7 +12,9 @@
 #include "pipeline/dense_stage.h"
 #include "pipeline/metrics_json.h"
 #include "pipeline/workspace.h"
+#include "profile/machine_profile.h"
 #include "scanfolder/angle_list.h"
+#include "scanfolder/records.h"
 #include "sfm/reference_poses.h"
 #include "sfm/sparse_reconstruction.h"
 #include "sfm/turntable_calibration.h"
@@ -127,6 +129,26 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
 
 namespace {
 
+// The machine a scan folder was taken on: the geometry scan.json recorded of its profile, what it
+// did not record from the machine profile file (an older scan: the platter's diameter).
+std::optional<TurntableGeometry> turntable_of(const SparseStage& stage,
+                                              const ReconstructCommand& command) {
+  if (!stage.input.is_scan_folder) return std::nullopt;
+  std::optional<profile::MachineProfile> file;
+  if (fs::is_regular_file(command.profile)) file = profile::load_profile(command.profile);
+  const nlohmann::json recorded = scanfolder::read_manifest(stage.input.root).profile;
+  const auto value = [&](const char* key, double from_file) {
+    return recorded.is_object() && recorded.contains(key) && recorded[key].is_number()
+               ? recorded[key].get<double>()
+               : from_file;
+  };
+  TurntableGeometry t;
+  t.camera_distance_mm = value("camera_distance_mm", file ? file->camera_distance_mm : 0);
+  t.camera_height_mm = value("camera_height_mm", file ? file->camera_height_mm : 0);
+  t.platter_diameter_mm = value("platter_diameter_mm", file ? file->platter_diameter_mm : 0);
+  return t;
+}
+
 // The dense stage on the sparse stage's workspace: cloud.ply (and mesh.ply).
 DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& command,
                             std::ostream& out) {
@@ -136,6 +158,7 @@ DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& 
   options.max_image_size = command.dense_image_size;
   options.mesh = command.mesh;
   options.remove_platter = stage.input.is_scan_folder && command.remove_platter;
+  if (options.remove_platter) options.turntable = turntable_of(stage, command);
   options.clean.dbscan_options.eps = command.dbscan_eps;
   options.clean.dbscan_options.min_points = command.dbscan_min_points;
   options.colmap = command.colmap;
