@@ -42,6 +42,11 @@ function(scanner_gtest target label)
     message(FATAL_ERROR "scanner_gtest(${target}): unexpected ${arg_UNPARSED_ARGUMENTS} "
       "${arg_TEST_FILTER} (name the exceptions after UNIT, INTEGRATION or E2E, not in a TEST_FILTER)")
   endif()
+  # Listing the tests runs the executable at build time; on a loaded 2-core machine an ASan
+  # binary can take longer than gtest_discover_tests' 5 s default to start.
+  if(NOT DEFINED arg_DISCOVERY_TIMEOUT)
+    set(arg_DISCOVERY_TIMEOUT 60)
+  endif()
   set(common "")
   foreach(flag IN LISTS flags)
     if(arg_${flag})

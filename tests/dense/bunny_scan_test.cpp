@@ -28,19 +28,28 @@ namespace {
 namespace fs = std::filesystem;
 constexpr int kShots = 36;
 
-TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
-  SFM_REQUIRE_COLMAP();
-  const fs::path bunny = sfm_test::bunny_mesh();
-  if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
-  // Left in place after the run for inspection (cloud.ply, metrics.json); replaced by the next.
-  const fs::path scan = fs::temp_directory_path() / "dense-bunny-scan";
+// A still ring of `shots` of the bunny at 640x480 with its groundtruth/, in the temporary folder
+// `name`: left in place after the run for inspection (cloud.ply, metrics.json), replaced by the
+// next.
+fs::path write_bunny_scan(const std::string& name, int shots) {
+  const fs::path scan = fs::temp_directory_path() / name;
   fs::remove_all(scan);
   sfm_test::SimScanOptions options;
-  options.shots = kShots;
+  options.shots = shots;
+  options.width = 640;
   options.object = sim::ObjectKind::kBunny;
-  options.bunny_ply = bunny;
+  options.bunny_ply = sfm_test::bunny_mesh();
   options.ground_truth = true;
   sfm_test::write_sim_scan(scan, options);
+  return scan;
+}
+
+TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
+  SFM_REQUIRE_COLMAP();
+  if (!fs::is_regular_file(sfm_test::bunny_mesh())) {
+    GTEST_SKIP() << "reference data missing: " << sfm_test::bunny_mesh();
+  }
+  const fs::path scan = write_bunny_scan("dense-bunny-scan", kShots);
 
   std::ostringstream out, err;
   pipeline::CalibrateCommand calibrate;
@@ -69,17 +78,10 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
 
 TEST(DenseBunny, AQuickUncalibratedScanLeavesNoPlatter) {
   SFM_REQUIRE_COLMAP();
-  const fs::path bunny = sfm_test::bunny_mesh();
-  if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
-  const fs::path scan = fs::temp_directory_path() / "dense-bunny-quick-scan";
-  fs::remove_all(scan);
-  sfm_test::SimScanOptions options;
-  options.shots = 24;
-  options.width = 640;
-  options.object = sim::ObjectKind::kBunny;
-  options.bunny_ply = bunny;
-  options.ground_truth = true;
-  sfm_test::write_sim_scan(scan, options);
+  if (!fs::is_regular_file(sfm_test::bunny_mesh())) {
+    GTEST_SKIP() << "reference data missing: " << sfm_test::bunny_mesh();
+  }
+  const fs::path scan = write_bunny_scan("dense-bunny-quick-scan", 24);
 
   std::ostringstream out, err;
   pipeline::ReconstructCommand reconstruct;

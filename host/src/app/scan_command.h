@@ -1,4 +1,5 @@
-// `scanhost scan`: synchronised capture into a resumable scan folder, then the reconstruction.
+// `scanhost scan`: its command line, merged with the config file into a pipeline::ScanJob
+// (pipeline/scan_session.h runs it).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,10 +10,9 @@
 #include <optional>
 #include <string>
 
-#include "app/scan_sim.h"
-#include "camera/camera.h"
-#include "capture/turntable.h"
+#include "app/sim_flags.h"
 #include "config/scan_config.h"
+#include "pipeline/scan_session.h"
 
 namespace app {
 
@@ -34,17 +34,12 @@ struct ScanRequest {
   bool no_reconstruct = false;
 };
 
-// The parts a test replaces; empty members are built from the configuration.
-struct ScanParts {
-  std::unique_ptr<capture::Link> link;
-  std::unique_ptr<camera::Camera> camera;
-  int boot_timeout_ms = -1;              // -1: from the configuration
-  std::function<bool()> stop_requested;  // default: Ctrl-C (SIGINT) or SIGTERM
-};
+using pipeline::ScanParts;
 
 // Merges the config file and the flags and validates them. Throws config::ConfigError.
 config::ScanConfig resolve_config(const ScanRequest& request);
-// Runs the scan; returns the exit status: 0 done, 1 failed, 2 bad configuration, 130 interrupted.
+// Runs the scan (pipeline::run_scan); returns the exit status: 0 done, 1 failed, 2 bad
+// configuration, 130 interrupted.
 int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std::ostream& err);
 // Registers the subcommand; its outcome goes to *exit_code.
 void add_scan_command(CLI::App& app, int* exit_code);

@@ -85,7 +85,7 @@ std::vector<CheckItem> run_selfcheck() {
                 "in the repository"),
       path_item("middlebury data", shared / "middlebury/templeSparseRing", false,
                 "only tests use it: put it in ../shared/data or set -DSCANNER_DATA_DIR",
-                "outside the repository (SCANNER_DATA_DIR)"),
+                "outside the repository: SCANNER_DATA_DIR"),
       serial_ports_item(),
   };
 }

@@ -27,7 +27,7 @@ target_link_libraries(scanhost_sim_camera PUBLIC opencv_core opencv_imgproc open
 
 # --- Simulated turntable (scanhost_sim) --------------------------------------------------------
 # Platter physics, the host-built firmware core on a simulated HAL (or the real .elf in simavr),
-# the pty and fault injection.
+# the pty and fault injection; the simulated scanner `scan --sim` runs in process.
 add_library(scanhost_sim STATIC
   platter_physics.cpp
   platter_history.cpp
@@ -35,7 +35,8 @@ add_library(scanhost_sim STATIC
   sim_hal.cpp
   simulator.cpp
   simulator_avr.cpp
-  simulator_pty.cpp)
+  simulator_pty.cpp
+  simulated_scanner.cpp)
 target_include_directories(scanhost_sim PUBLIC ${SCANHOST_SRC})
 target_link_libraries(scanhost_sim PUBLIC scanhost_profile scanhost_sim_camera firmware_core
                       $<TARGET_NAME_IF_EXISTS:turntable_simavr>)

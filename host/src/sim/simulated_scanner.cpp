@@ -1,4 +1,4 @@
-#include "app/scan_sim.h"
+#include "sim/simulated_scanner.h"
 
 #include <stdlib.h>
 
@@ -11,7 +11,7 @@
 #include "sim/capture_truth.h"
 #include "sim/simulator.h"
 
-namespace app {
+namespace sim {
 namespace {
 
 // Passes captures through and keeps each frame's metadata: the virtual camera's ground truth
@@ -36,12 +36,8 @@ class RecordingCamera : public camera::Camera {
 
 }  // namespace
 
-SimulatedScanner::SimulatedScanner(const profile::MachineProfile& profile,
-                                   const SimulatorFlags& flags)
+SimulatedScanner::SimulatedScanner(SimOptions o)
     : last_metadata_(std::make_shared<std::map<std::string, std::string>>()) {
-  SimulatorFlags placed = flags;
-  placed.options.profile = profile;
-  sim::SimOptions o = simulator_options(placed);
   char dir[] = "/tmp/scanhost-sim-XXXXXX";
   if (::mkdtemp(dir) == nullptr)
     throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
@@ -105,4 +101,4 @@ std::string SimulatedScanner::fault_summary() const {
   return text.str();
 }
 
-}  // namespace app
+}  // namespace sim

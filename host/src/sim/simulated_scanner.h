@@ -10,20 +10,16 @@
 #include <string>
 #include <vector>
 
-#include "app/sim_flags.h"
 #include "camera/camera.h"
-#include "profile/machine_profile.h"
+#include "sim/simulator.h"
 
 namespace sim {
-class Simulator;
-}
-
-namespace app {
 
 class SimulatedScanner {
  public:
-  // Starts the simulator; throws std::runtime_error saying why it cannot.
-  SimulatedScanner(const profile::MachineProfile& profile, const SimulatorFlags& flags);
+  // Starts the simulator of `options` (as the command line made them; the pty's link and the
+  // camera's port are chosen here); throws std::runtime_error saying why it cannot.
+  explicit SimulatedScanner(SimOptions options);
   ~SimulatedScanner();
 
   // The pty to open as the board's serial port.
@@ -41,8 +37,8 @@ class SimulatedScanner {
 
  private:
   std::filesystem::path link_dir_;  // holds the pty's stable link
-  std::unique_ptr<sim::Simulator> simulator_;
+  std::unique_ptr<Simulator> simulator_;
   std::shared_ptr<std::map<std::string, std::string>> last_metadata_;
 };
 
-}  // namespace app
+}  // namespace sim
