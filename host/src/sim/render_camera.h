@@ -39,7 +39,7 @@ class VirtualCamera {
   // renders it. Safe to call from the server's threads (one capture at a time).
   Frame expose_now();
   // expose_now() as the camera server's reply: JPEG, size and metadata with the ground-truth
-  // record ("groundtruth", JSON) and the object mask ("mask_png_base64"); see README.md.
+  // record ("groundtruth", JSON) and the object mask ("mask_png_base64"); see docs/simulator.md.
   CaptureResult capture();
 
   const Scene& scene() const { return scene_; }

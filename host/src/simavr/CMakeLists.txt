@@ -23,10 +23,10 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(turntable-simavr main.cpp)
 target_link_libraries(turntable-simavr PRIVATE turntable_simavr CLI11::CLI11)
 
-# bench-firmware: figures of the real .elf (README, "Firmware in simavr"). The program is built
+# bench-firmware: figures of the real .elf (docs/benchmarks.md). The program is built
 # with everything (so CI compiles it); only the bench-firmware target runs it.
 add_executable(turntable-simavr-bench bench_firmware.cpp)
-target_link_libraries(turntable-simavr-bench PRIVATE turntable_simavr CLI11::CLI11)
+target_link_libraries(turntable-simavr-bench PRIVATE turntable_simavr scanhost_util CLI11::CLI11)
 if(SCANNER_HAVE_FIRMWARE)
   find_program(AVR_SIZE avr-size)
   add_custom_target(bench-firmware

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "simavr/signals.h"
 #include "simavr/simulated_board.h"
 #include "simavr/wire_console.h"
+#include "util/process.h"
 
 namespace {
 
@@ -126,15 +128,14 @@ Rtt round_trip(const std::string& elf) {
 // Flash (.text + .data) and static RAM (.data + .bss + .noinit), as
 // firmware/cmake/check-size.cmake.
 std::map<std::string, long> image_size(const std::string& avr_size, const std::string& elf) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((avr_size + " -A '" + elf + "'").c_str(), "r"),
-                                             pclose);
-  if (!pipe) throw std::runtime_error("cannot run " + avr_size);
+  const std::optional<util::ProcessResult> result = util::run_process({avr_size, "-A", elf});
+  if (!result || result->exit_code != 0) throw std::runtime_error("cannot run " + avr_size);
   std::map<std::string, long> sections;
-  char name[64];
-  long size = 0, address = 0;
-  char line[256];
-  while (std::fgets(line, sizeof line, pipe.get())) {
-    if (std::sscanf(line, "%63s %ld %ld", name, &size, &address) == 3) sections[name] = size;
+  std::istringstream lines(result->output);
+  std::string name;
+  for (std::string line; std::getline(lines, line);) {
+    long size = 0, address = 0;
+    if (std::istringstream(line) >> name >> size >> address) sections[name] = size;
   }
   if (!sections.count(".text")) throw std::runtime_error(avr_size + " found no .text in " + elf);
   return {{"flash_bytes", sections[".text"] + sections[".data"]},
