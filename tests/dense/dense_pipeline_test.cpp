@@ -76,13 +76,13 @@ pipeline::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
     }
   }
   pipeline::DenseOptions options;
-  options.workspace = ws;
-  options.image_dir = data;
-  options.max_image_size = 240;
-  options.mvs.selection.max_sources = 2;
-  options.mvs.patch_match.iterations = 3;
-  options.fusion_min_pixels = 3;
-  options.colmap_cuda = false;
+  options.stereo.workspace = ws;
+  options.stereo.image_dir = data;
+  options.stereo.max_image_size = 240;
+  options.stereo.mvs.selection.max_sources = 2;
+  options.stereo.mvs.patch_match.iterations = 3;
+  options.stereo.fusion_min_pixels = 3;
+  options.stereo.colmap_cuda = false;
   options.mesh = mesh;
   return pipeline::run_dense(options, nullptr);
 }
@@ -169,10 +169,10 @@ TEST(DenseStage, ColmapWithCudaRunsItsOwnPatchMatchStereo) {
   EXPECT_TRUE(mvs::colmap_has_cuda(wrapper.string()));
   EXPECT_FALSE(mvs::colmap_has_cuda("colmap")) << "Debian's COLMAP 3.8 is built without CUDA";
   pipeline::DenseOptions options;
-  options.workspace = ws;
-  options.image_dir = data;
-  options.max_image_size = 240;
-  options.colmap = wrapper.string();
+  options.stereo.workspace = ws;
+  options.stereo.image_dir = data;
+  options.stereo.max_image_size = 240;
+  options.stereo.colmap = wrapper.string();
   try {
     pipeline::run_dense(options, nullptr);
     FAIL() << "the failing patch_match_stereo was not reported";
@@ -195,8 +195,8 @@ TEST(DenseStage, ColmapWithCudaRunsItsOwnPatchMatchStereo) {
 TEST(DenseStage, BadInputsGiveClearErrors) {
   const fs::path ws = temp_dir("bad");
   pipeline::DenseOptions options;
-  options.workspace = ws;
-  options.image_dir = ws;
+  options.stereo.workspace = ws;
+  options.stereo.image_dir = ws;
   try {
     pipeline::run_dense(options, nullptr);
     FAIL() << "no sparse model accepted";
@@ -214,9 +214,9 @@ TEST(DenseStage, BadInputsGiveClearErrors) {
   for (const char* name : {"cameras.bin", "images.bin", "points3D.bin"}) {
     std::ofstream(ws / "sparse" / name, std::ios::binary).write("\0\0\0\0\0\0\0\0", 8);
   }
-  options.colmap = "no-such-colmap-program";
+  options.stereo.colmap = "no-such-colmap-program";
   EXPECT_THROW(pipeline::run_dense(options, nullptr), colmap::ColmapError);
-  options.colmap = "false";  // exits 1 at every stage
+  options.stereo.colmap = "false";  // exits 1 at every stage
   try {
     pipeline::run_dense(options, nullptr);
     FAIL() << "a failing colmap accepted";

@@ -52,19 +52,6 @@ bool usable(const std::optional<TurntableGeometry>& t) {
   return t && t->camera_distance_mm > 0 && t->camera_height_mm > 0 && t->platter_diameter_mm > 0;
 }
 
-mvs::StereoOptions stereo_options(const DenseOptions& o) {
-  mvs::StereoOptions s;
-  s.workspace = o.workspace;
-  s.image_dir = o.image_dir;
-  s.max_image_size = o.max_image_size;
-  s.mvs = o.mvs;
-  s.fusion_min_pixels = o.fusion_min_pixels;
-  s.colmap_cuda = o.colmap_cuda;
-  s.colmap = o.colmap;
-  s.threads = o.threads;
-  return s;
-}
-
 }  // namespace
 
 int poisson_trim_for(size_t points) {
@@ -75,7 +62,7 @@ int poisson_trim_for(size_t points) {
 
 DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
-  mvs::StereoResult stereo = mvs::run_dense_stereo(stereo_options(o), progress);
+  mvs::StereoResult stereo = mvs::run_dense_stereo(o.stereo, progress);
   DenseResult result;
   result.engine = stereo.engine;
   result.mvs = stereo.mvs;
@@ -84,7 +71,7 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
 
   const auto clean_start = std::chrono::steady_clock::now();
   const std::optional<geometry::RingFit> ring =
-      o.remove_platter ? camera_ring(colmap::read_binary_model(o.workspace / "sparse"))
+      o.remove_platter ? camera_ring(colmap::read_binary_model(o.stereo.workspace / "sparse"))
                        : std::nullopt;
   std::optional<cloud::CleanStep> platter;
   const cloud::PointCloud cleaned = [&] {
@@ -108,19 +95,19 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   }();
   if (platter) result.clean.steps.insert(result.clean.steps.begin(), *platter);
   result.stages.push_back({"dense_cleanup", since(clean_start), {}});
-  result.cloud = o.workspace / "cloud.ply";
+  result.cloud = o.stereo.workspace / "cloud.ply";
   cloud::write_ply(cleaned, result.cloud);
   if (progress) {
     progress("cloud: " + std::to_string(cleaned.size()) + " points in " + result.cloud.string());
   }
   if (o.mesh) {
-    colmap::ColmapRunner colmap(o.workspace / "logs", progress, o.colmap);
+    colmap::ColmapRunner colmap(o.stereo.workspace / "logs", progress, o.stereo.colmap);
     const int trim = o.mesh_trim ? *o.mesh_trim : poisson_trim_for(cleaned.size());
-    const fs::path mesh = o.workspace / "mesh.ply";
+    const fs::path mesh = o.stereo.workspace / "mesh.ply";
     colmap.run("dense_mesh", "poisson_mesher",
                {"--input_path", result.cloud.string(), "--output_path", mesh.string(),
                 "--PoissonMeshing.trim", std::to_string(trim), "--PoissonMeshing.num_threads",
-                std::to_string(o.threads)});
+                std::to_string(o.stereo.threads)});
     result.mesh = mesh;
     const std::vector<colmap::StageTiming> meshing = colmap.timings();
     result.stages.insert(result.stages.end(), meshing.begin(), meshing.end());

@@ -25,10 +25,9 @@ struct TurntableGeometry {
 };
 
 struct DenseOptions {
-  std::filesystem::path workspace;  // holds sparse/ and, when masks were made, masks/
-  std::filesystem::path image_dir;  // the images the sparse model names
-  int max_image_size = 640;         // longest side of the dense images (0: as captured)
-  mvs::MvsOptions mvs;
+  // Dense stereo: workspace (holds sparse/ and, when masks were made, masks/), the images, their
+  // size, the MVS, fusion, COLMAP.
+  mvs::StereoOptions stereo;
   // Cut the turntable's platter (cloud/platter_removal.h) before the cleanup; the axis and the
   // cameras' side come from the sparse model's camera ring. Off for data sets shot without one.
   bool remove_platter = false;
@@ -37,12 +36,8 @@ struct DenseOptions {
   cloud::PlatterGeometryOptions platter_at;
   cloud::PlatterOptions platter;
   cloud::CleanOptions clean;
-  int fusion_min_pixels = 5;  // stereo_fusion's min_num_pixels (COLMAP's default)
   bool mesh = false;
-  std::optional<int> mesh_trim;     // poisson_mesher's trim; default from the cloud's size
-  std::optional<bool> colmap_cuda;  // default: ask `colmap -h`
-  std::string colmap = "colmap";
-  int threads = 2;
+  std::optional<int> mesh_trim;  // poisson_mesher's trim; default from the cloud's size
 };
 
 struct DenseResult {

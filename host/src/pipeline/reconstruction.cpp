@@ -134,18 +134,21 @@ namespace {
 std::optional<TurntableGeometry> turntable_of(const SparseStage& stage,
                                               const ReconstructCommand& command) {
   if (!stage.input.is_scan_folder) return std::nullopt;
-  std::optional<profile::MachineProfile> file;
-  if (fs::is_regular_file(command.profile)) file = profile::load_profile(command.profile);
   const nlohmann::json recorded = scanfolder::read_manifest(stage.input.root).profile;
-  const auto value = [&](const char* key, double from_file) {
-    return recorded.is_object() && recorded.contains(key) && recorded[key].is_number()
-               ? recorded[key].get<double>()
-               : from_file;
+  std::optional<profile::MachineProfile> file;  // read only for a key scan.json lacks
+  const auto value = [&](const char* key, double profile::MachineProfile::*field) {
+    if (recorded.is_object() && recorded.contains(key) && recorded[key].is_number()) {
+      return recorded[key].get<double>();
+    }
+    if (!file && fs::is_regular_file(command.profile))
+      file = profile::load_profile(command.profile);
+    return file ? (*file).*field : 0.0;
   };
   TurntableGeometry t;
-  t.camera_distance_mm = value("camera_distance_mm", file ? file->camera_distance_mm : 0);
-  t.camera_height_mm = value("camera_height_mm", file ? file->camera_height_mm : 0);
-  t.platter_diameter_mm = value("platter_diameter_mm", file ? file->platter_diameter_mm : 0);
+  t.camera_distance_mm = value("camera_distance_mm", &profile::MachineProfile::camera_distance_mm);
+  t.camera_height_mm = value("camera_height_mm", &profile::MachineProfile::camera_height_mm);
+  t.platter_diameter_mm =
+      value("platter_diameter_mm", &profile::MachineProfile::platter_diameter_mm);
   return t;
 }
 
@@ -153,16 +156,16 @@ std::optional<TurntableGeometry> turntable_of(const SparseStage& stage,
 DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& command,
                             std::ostream& out) {
   DenseOptions options;
-  options.workspace = stage.workspace;
-  options.image_dir = stage.input.image_dir;
-  options.max_image_size = command.dense_image_size;
+  options.stereo.workspace = stage.workspace;
+  options.stereo.image_dir = stage.input.image_dir;
+  options.stereo.max_image_size = command.dense_image_size;
   options.mesh = command.mesh;
   options.remove_platter = stage.input.is_scan_folder && command.remove_platter;
   if (options.remove_platter) options.turntable = turntable_of(stage, command);
   options.clean.dbscan_options.eps = command.dbscan_eps;
   options.clean.dbscan_options.min_points = command.dbscan_min_points;
-  options.colmap = command.colmap;
-  options.threads = command.threads;
+  options.stereo.colmap = command.colmap;
+  options.stereo.threads = command.threads;
   return run_dense(options, [&out](const std::string& line) { out << line << '\n' << std::flush; });
 }
 
