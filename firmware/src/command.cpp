@@ -9,9 +9,43 @@
 #include "version.h"
 
 namespace command {
-namespace {
 
 using proto::Error;
+
+// A value's text is read in two steps, so that the two errors stay apart: kBadValue when it is
+// not a number of the form ([-+]digits, and for milli-units at most three decimals), kOutOfRange
+// when it is one but does not fit 32 bits (each command checks its own range after).
+Error number_value(const proto::Field& f, bool milli, int32_t* v) {
+  const char* s = f.value;
+  const uint8_t len = f.value_len;
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  uint8_t i = 0;
+  const bool sign = i < len && (s[i] == '-' || s[i] == '+');
+  if (sign) ++i;
+  while (i + 1 < len && s[i] == '0' && digit(s[i + 1])) ++i;  // leading zeros add nothing
+  const uint8_t first = i;
+  while (i < len && digit(s[i])) ++i;
+  const uint8_t digits = static_cast<uint8_t>(i - first);
+  if (digits == 0) return Error::kBadValue;
+  if (milli && i < len && s[i] == '.') {
+    const uint8_t point = i++;
+    while (i < len && digit(s[i])) ++i;
+    const uint8_t decimals = static_cast<uint8_t>(i - point - 1);
+    if (decimals == 0 || decimals > 3) return Error::kBadValue;
+  }
+  if (i != len) return Error::kBadValue;
+  if (digits > 10) return Error::kOutOfRange;
+  // Sign, at most ten digits, point, three decimals: the codec reads it without leading zeros.
+  char text[15];
+  uint8_t n = 0;
+  if (sign) text[n++] = s[0];
+  for (uint8_t k = first; k < len; ++k) text[n++] = s[k];
+  const bool fits = milli ? proto::parse_milli(text, n, v) : proto::parse_int32(text, n, v);
+  return fits ? Error::kNone : Error::kOutOfRange;
+}
+
+namespace {
+
 using proto::Field;
 using proto::FlashStr;
 using proto::Line;
@@ -66,13 +100,6 @@ Error no_args(const Line& line) {
   return line.field_count ? Error::kBadArgument : Error::kNone;
 }
 
-bool int_value(const Field& f, int32_t* v) {
-  return proto::parse_int32(f.value, f.value_len, v);
-}
-bool milli_value(const Field& f, int32_t* v) {
-  return proto::parse_milli(f.value, f.value_len, v);
-}
-
 Error info(const Line& line, LineWriter& out) {
   out.field(PROTO_STR("proto"), proto::kProtocolVersion)
       .field(PROTO_STR("fw"), PROTO_STR(FIRMWARE_VERSION))
@@ -96,7 +123,8 @@ Error move(const Line& line, LineWriter& out, bool relative) {
   Error e = one_of(line, PROTO_STR("deg"), PROTO_STR("steps"), &f, &which);
   if (e != Error::kNone) return e;
   int32_t value;
-  if (!(which == 0 ? milli_value(*f, &value) : int_value(*f, &value))) return Error::kBadValue;
+  e = number_value(*f, which == 0, &value);
+  if (e != Error::kNone) return e;
   int64_t target;
   int32_t units, mdeg;
   if (which == 0) {
@@ -131,10 +159,11 @@ Error move_rel(const Line& line, LineWriter& out) {
 Error spin(const Line& line, LineWriter& out) {
   const Field* f;
   uint8_t which;
-  const Error e = one_of(line, PROTO_STR("rpm"), PROTO_STR("speed"), &f, &which);
+  Error e = one_of(line, PROTO_STR("rpm"), PROTO_STR("speed"), &f, &which);
   if (e != Error::kNone) return e;
   int32_t value;
-  if (!(which == 0 ? milli_value(*f, &value) : int_value(*f, &value))) return Error::kBadValue;
+  e = number_value(*f, which == 0, &value);
+  if (e != Error::kNone) return e;
   int64_t v = value;
   if (which == 0) {
     const int64_t n = v * settings::units_per_rev_num();
@@ -151,11 +180,12 @@ Error spin(const Line& line, LineWriter& out) {
 
 // SESSION [id=<1..65535>]: sets (or only reports) the host's session id, forgotten on reset.
 Error session(const Line& line, LineWriter& out) {
-  const Error e = keys_only(line, PROTO_STR("id"), FlashStr::of(nullptr));
+  Error e = keys_only(line, PROTO_STR("id"), FlashStr::of(nullptr));
   if (e != Error::kNone) return e;
   if (line.field_count == 1) {
     int32_t id;
-    if (!int_value(line.fields[0], &id)) return Error::kBadValue;
+    e = number_value(line.fields[0], false, &id);
+    if (e != Error::kNone) return e;
     if (id < 1 || id > 65535) return Error::kOutOfRange;
     report::set_session(static_cast<uint16_t>(id));
   }

@@ -1,6 +1,5 @@
 // The configuration verbs: GET, SET, SAVE, DEFAULTS (declared in command.cpp's table).
 #include "machine.h"
-#include "protocol/fixed.h"
 #include "protocol/line.h"
 #include "report.h"
 #include "settings.h"
@@ -10,6 +9,9 @@ namespace command {
 using proto::Error;
 using proto::Line;
 using proto::LineWriter;
+
+// In command.cpp: a value as a number (milli-units or integer), kBadValue or kOutOfRange.
+Error number_value(const proto::Field& f, bool milli, int32_t* v);
 
 namespace {
 
@@ -67,9 +69,7 @@ Error set(const Line& line, LineWriter& out) {
     int32_t value;
     if (f.value == nullptr || key < 0) {
       e = Error::kBadArgument;
-    } else if (!proto::parse_int32(f.value, f.value_len, &value)) {
-      e = Error::kBadValue;
-    } else {
+    } else if ((e = number_value(f, false, &value)) == Error::kNone) {
       e = settings::set(static_cast<uint8_t>(key), value);
     }
   }

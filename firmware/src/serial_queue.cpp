@@ -5,8 +5,11 @@
 namespace serial_queue {
 namespace {
 
-// Marks the end of a line that lost bytes; control bytes never reach the queue otherwise.
+// Marks the end of a line that lost bytes. A NUL from the wire is queued as kNulStandIn instead,
+// a byte the line reader refuses just the same (bad_character), so that a line with a NUL is
+// answered `err code=3` and never read as if the NUL were not there.
 constexpr uint8_t kOverflowMark = 0x00;
+constexpr uint8_t kNulStandIn = 0xFF;
 
 volatile uint8_t ring[kSize];
 volatile uint8_t head;   // written by the ISR
@@ -30,7 +33,7 @@ void init() {
 }
 
 void push(uint8_t byte) {
-  if (byte == kOverflowMark) return;
+  if (byte == kOverflowMark) byte = kNulStandIn;
   const bool line_end = byte == '\n' || byte == '\r';
   if (dropping) {
     // Keep dropping until the line's end can be replaced by the overflow mark.

@@ -82,6 +82,91 @@ TEST(Command, VerbAndArgumentErrors) {
   expect_error(b.command("MOVE deg=2000000"), proto::Error::kOutOfRange);  // 1.1e12 steps
 }
 
+// A well-formed number beyond what the command allows is out_of_range (9), whatever its size:
+// even one that does not fit 32 bits. bad_value (8) is only for text that is not a number of the
+// right form. Neither moves anything.
+TEST(Command, NumbersBeyondTheirRangeAreOutOfRangeAndMoveNothing) {
+  Board b;
+  const char* const out_of_range[] = {
+      "MOVE deg=3000000",         // 3e9 milli-degrees: beyond 32 bits once in milli-units
+      "MOVE deg=99999999999",     // more digits than any 32-bit value
+      "MOVE deg=-12345678901.5",  // with a fraction
+      "MOVE steps=2147483648",    // INT32_MAX + 1
+      "MOVE steps=-99999999999999999",
+      "MOVR deg=-2147483.648",  // fits 32 bits in milli-units, the step target does not
+      "MOVR steps=+99999999999",
+      "SPIN rpm=99999999",
+      "SPIN speed=900",  // above max_speed (800)
+      "SPIN speed=2147483648",
+      "SPIN speed=-99999999999",
+      "SESSION id=65536",
+      "SESSION id=99999999999",
+  };
+  for (const char* command : out_of_range) {
+    expect_error(b.command(command), proto::Error::kOutOfRange);
+    b.run_ms(20);
+    const Msg st = b.status();
+    EXPECT_EQ(st.get("state"), "idle") << command;
+    EXPECT_EQ(st.num("pos"), 0) << command;
+    EXPECT_EQ(st.num("speed"), 0) << command;
+  }
+  EXPECT_EQ(b.command("SESSION").num("session"), 0);
+  EXPECT_TRUE(b.take("@done").empty());
+  EXPECT_TRUE(fake_hal::take_steps().empty());
+
+  const char* const not_numbers[] = {
+      "MOVE deg=1.2.3", "MOVE deg=--1",  "MOVE deg=1e9",  "MOVE deg=0x10",
+      "MOVE deg=+",     "MOVE deg=4.",   "MOVE deg=.5",   "MOVE deg=99999999999.1234",
+      "MOVR steps=1.0", "MOVR steps=9-", "SPIN rpm=fast", "SPIN speed=1.5",
+      "SESSION id=1a",  "SESSION id=-",
+  };
+  for (const char* command : not_numbers) expect_error(b.command(command), proto::Error::kBadValue);
+  EXPECT_EQ(b.status().num("pos"), 0);
+  EXPECT_TRUE(fake_hal::take_steps().empty());
+
+  // Leading zeros do not make a small number large.
+  const Msg ok = b.command("MOVE steps=0000000000007");
+  EXPECT_EQ(ok.word, "ok") << ok.raw;
+  EXPECT_EQ(b.wait_event("@done").num("pos"), 7);
+}
+
+// A NUL byte is a byte outside printable ASCII like any other: the line is refused with
+// bad_character (no seq) and not executed, never read as if the NUL were not there.
+TEST(Command, NulByteRefusesTheLineInsteadOfVanishing) {
+  Board b;
+  const std::string nul(1, '\0');
+  // A NUL that arrived inside a checksummed line: without it the checksum matches.
+  std::string line = test::framed("N40 MOVE steps=10");
+  line.insert(line.find("10") + 1, nul);
+  b.bytes(line);
+  b.run_ms(5);
+  auto errors = b.take("err");
+  ASSERT_EQ(errors.size(), 1u);
+  expect_error(errors[0], proto::Error::kBadCharacter);
+  EXPECT_FALSE(errors[0].has_seq);
+  EXPECT_TRUE(b.take("ok").empty());
+
+  // A person's line without checksum: "MOVE steps=1\0 0" is not a move either.
+  expect_error(b.command("MOVE steps=1" + nul + " 0", false), proto::Error::kBadCharacter);
+  expect_error(b.command(nul + "STATUS", false), proto::Error::kBadCharacter);
+  expect_error(b.command("SET accel=1" + nul + "00", false), proto::Error::kBadCharacter);
+  // A line of NULs only is not a blank line.
+  expect_error(b.command(nul + nul, false), proto::Error::kBadCharacter);
+  // Other bytes outside printable ASCII, for the record.
+  expect_error(b.command("STATUS\x7f", false), proto::Error::kBadCharacter);
+  expect_error(b.command("STATUS\xff", false), proto::Error::kBadCharacter);
+  expect_error(b.command("STATUS\x1b", false), proto::Error::kBadCharacter);
+
+  b.run_ms(500);
+  EXPECT_TRUE(b.take("@done").empty());
+  EXPECT_TRUE(fake_hal::take_steps().empty());
+  EXPECT_EQ(b.command("GET accel").num("accel"), 1600);
+  // The next line is read normally, and the sequence number refused above is a new command.
+  const Msg move = b.command("N40 MOVE steps=10");
+  EXPECT_EQ(move.word, "ok") << move.raw;
+  EXPECT_EQ(b.wait_event("@done").num("pos"), 10);
+}
+
 TEST(Command, RetransmittedCommandIsAnsweredAgainNotExecutedTwice) {
   Board b;
   const Msg first = b.command("N10 MOVR steps=100");

@@ -1,8 +1,11 @@
 // EEPROM configuration: record with version and CRC-16, defaults when invalid, unit conversions.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "fake_hal.h"
 #include "machine_defaults.h"
+#include "protocol/codes.h"
 #include "settings.h"
 #include "test_board.h"
 
@@ -72,6 +75,45 @@ TEST(Settings, DefaultsRestoresTheProfileUntilSaved) {
   EXPECT_EQ(b.command("GET accel").num("accel"), static_cast<long>(MACHINE_ACCELERATION));
   Board again(true);  // not saved: the EEPROM still has 2500
   EXPECT_EQ(settings::config.accel, 2500);
+}
+
+// SET refuses a well-formed number beyond a key's range with out_of_range (9), however large it
+// is; bad_value (8) is for a value that is not an integer. Nothing of a refused SET is applied.
+TEST(Settings, ValuesBeyondAKeysRangeAreOutOfRangeAndChangeNothing) {
+  Board b;
+  const settings::Config before = settings::config;
+  const char* const out_of_range[] = {
+      "SET accel=2147483648",     // INT32_MAX + 1
+      "SET idle_ms=99999999999",  // more digits than any 32-bit value
+      "SET settle_ms=-99999999999",
+      "SET max_speed=1000001",  // above the key's range
+      "SET max_speed=30001",    // above the stepper's limit
+      "SET steps_rev=3",
+      "SET hold_duty=256",
+      "SET pos_ms=19",
+      "SET home_speed=0",
+      "SET kp=+12345678901234567890",
+      "SET settle_ms=5 run_duty=-1",  // the valid first key is not applied either
+  };
+  for (const char* command : out_of_range) {
+    const test::Msg m = b.command(command);
+    EXPECT_EQ(m.word, "err") << command;
+    EXPECT_EQ(m.num("code"), static_cast<long>(proto::Error::kOutOfRange)) << m.raw;
+    EXPECT_EQ(m.get("msg"), "out_of_range") << m.raw;
+  }
+  const char* const not_numbers[] = {
+      "SET accel=1.5",  "SET accel=12abc", "SET accel=-",   "SET accel=+",
+      "SET accel=0x10", "SET accel=1e3",   "SET accel=--5", "SET idle_ms=99999999999.5",
+  };
+  for (const char* command : not_numbers) {
+    const test::Msg m = b.command(command);
+    EXPECT_EQ(m.word, "err") << command;
+    EXPECT_EQ(m.num("code"), static_cast<long>(proto::Error::kBadValue)) << m.raw;
+  }
+  EXPECT_EQ(0, std::memcmp(&before, &settings::config, sizeof before));
+  EXPECT_EQ(b.command("GET accel").num("accel"), static_cast<long>(before.accel));
+  // A leading zero or sign is still the number it says.
+  EXPECT_EQ(b.command("SET settle_ms=+000000000000120").num("settle_ms"), 120);
 }
 
 TEST(Settings, DegreesRoundToTheNearestStepAndBack) {

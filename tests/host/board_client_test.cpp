@@ -17,6 +17,7 @@ class FakeBoard : public serial::ByteStream {
   int drop_replies = 0;     // replies lost on the way to the host
   int corrupt_replies = 0;  // ok replies with one byte changed on the way
   int damage_commands = 0;  // commands that arrive damaged (answered err without seq)
+  int nul_in_replies = 0;   // ok replies with a NUL byte added on the way
   std::vector<std::string> executed;
 
   void write(const std::string& bytes) override {
@@ -62,6 +63,10 @@ class FakeBoard : public serial::ByteStream {
     if (is_reply && corrupt_replies > 0 && line.compare(0, 2, "ok") == 0) {
       --corrupt_replies;
       line[1] ^= 0x04;
+    }
+    if (is_reply && nul_in_replies > 0 && line.compare(0, 2, "ok") == 0) {
+      --nul_in_replies;
+      line.insert(line.find("verb=") + 6, 1, '\0');  // the checksum was computed without it
     }
     output_ += line;
   }
@@ -153,6 +158,48 @@ TEST(BoardClient, ErrorReplyBecomesBoardErrorWithItsCode) {
     EXPECT_EQ(e.code(), 9);
     EXPECT_NE(std::string(e.what()).find("out_of_range"), std::string::npos);
   }
+}
+
+// out_of_range cannot be damage on the wire (a damaged line fails its checksum): the command is
+// not sent again, and the message names the command and says what was wrong.
+TEST(BoardClient, OutOfRangeIsNotSentAgainAndSaysSo) {
+  FakeBoard fake;
+  int damaged_seen = 0;
+  board::BoardClient client(fake, fast_options());
+  client.on_damaged_line([&](const std::string&) { ++damaged_seen; });
+  try {
+    client.command("FAIL deg=99999999");
+    FAIL() << "an err reply must throw";
+  } catch (const board::BoardError& e) {
+    EXPECT_EQ(e.code(), static_cast<int>(proto::Error::kOutOfRange));
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'FAIL deg=99999999'"), std::string::npos) << what;
+    EXPECT_NE(what.find("out of range"), std::string::npos) << what;
+  }
+  EXPECT_EQ(fake.executed.size(), 1u);
+  EXPECT_EQ(client.retransmissions(), 0);
+  EXPECT_EQ(damaged_seen, 0);
+  // The next command is a new one, answered normally.
+  EXPECT_EQ(client.command("STATUS").get("verb"), "STATUS");
+  EXPECT_EQ(fake.executed.size(), 2u);
+  EXPECT_EQ(client.retransmissions(), 0);
+}
+
+// A reply with a NUL byte in it is damaged, not a reply with the NUL left out: the client does
+// not take it, sends the command again and gets the stored reply (executed once).
+TEST(BoardClient, ReplyWithANulByteIsRefusedAsDamaged) {
+  FakeBoard fake;
+  fake.nul_in_replies = 1;
+  std::vector<std::string> damaged;
+  board::BoardClient client(fake, fast_options());
+  client.on_damaged_line([&](const std::string& raw) { damaged.push_back(raw); });
+  const board::BoardLine reply = client.command("INFO");
+  EXPECT_EQ(reply.get("verb"), "INFO");
+  EXPECT_EQ(reply.raw.find('\0'), std::string::npos);
+  EXPECT_EQ(fake.executed.size(), 1u);
+  EXPECT_EQ(client.retransmissions(), 1);
+  ASSERT_EQ(damaged.size(), 1u);
+  EXPECT_NE(damaged[0].find('\0'), std::string::npos);
 }
 
 TEST(BoardClient, SilentBoardGivesProtocolErrorAfterEveryRetry) {

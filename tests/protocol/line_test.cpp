@@ -91,6 +91,9 @@ TEST(LineReader, DefinesAnErrorForEveryKindOfGarbage) {
     proto::Error error;
   } cases[] = {
       {std::string("MO\x01VE\n"), proto::Error::kBadCharacter},
+      {std::string("MO\0VE\n", 6), proto::Error::kBadCharacter},
+      {std::string("MOVE\x7f\n"), proto::Error::kBadCharacter},
+      {std::string("MOVE\xff\n"), proto::Error::kBadCharacter},
       {"MOVE*1\n", proto::Error::kBadSyntax},
       {"MOVE*ZZ\n", proto::Error::kBadSyntax},
       {"MOVE deg=\n", proto::Error::kBadSyntax},
@@ -103,6 +106,33 @@ TEST(LineReader, DefinesAnErrorForEveryKindOfGarbage) {
     EXPECT_EQ(feed(reader, c.bytes), proto::FeedResult::kError) << c.bytes;
     EXPECT_EQ(reader.error(), c.error) << c.bytes;
   }
+}
+
+// A NUL is a byte outside printable ASCII like any other: the line is refused (never read as if
+// the NUL were not there, which would make "MOVE steps=1\0 0" a different command), on either
+// side of the link, and the next line is read normally.
+TEST(LineReader, RefusesALineWithANulByte) {
+  const std::string nul(1, '\0');
+  const std::string cases[] = {
+      "MOVE steps=1" + nul + " 0\n",
+      "MOVE steps=1" + nul + "0\n",
+      nul + "\n",  // a NUL alone is not a blank line
+      nul + nul + nul + "STATUS\r\n",
+      "STATUS" + nul + "\n",
+      "ok N5 pos=1" + nul + "2 deg=0.180*00\n",
+  };
+  for (const std::string& bytes : cases) {
+    proto::LineReaderWithBuffer<proto::kMaxBoardLine> reader;
+    EXPECT_EQ(feed(reader, bytes), proto::FeedResult::kError) << bytes;
+    EXPECT_EQ(reader.error(), proto::Error::kBadCharacter) << bytes;
+    EXPECT_EQ(feed(reader, with_checksum("N3 MOVE deg=90")), proto::FeedResult::kLine);
+  }
+  // A NUL inside a line whose checksum was computed without it: refused all the same.
+  std::string line = with_checksum("ok N7 pos=12 deg=1.800");
+  line.insert(line.find("12") + 1, nul);
+  proto::LineReaderWithBuffer<proto::kMaxBoardLine> reader;
+  EXPECT_EQ(feed(reader, line), proto::FeedResult::kError);
+  EXPECT_EQ(reader.error(), proto::Error::kBadCharacter);
 }
 
 TEST(LineReader, IgnoresBlankLines) {

@@ -31,6 +31,46 @@ void check_command_text(const std::string& text) {
   }
 }
 
+// What an `err` code means (PROTOCOL.md), for the person reading the message; "" when unknown.
+std::string meaning(int code) {
+  if (code <= 0 || code > 255) return "";
+  switch (static_cast<proto::Error>(code)) {
+    case proto::Error::kLineTooLong:
+      return "the line is too long";
+    case proto::Error::kBadChecksum:
+      return "the line arrived damaged (checksum)";
+    case proto::Error::kBadCharacter:
+      return "the line holds a byte outside printable ASCII";
+    case proto::Error::kBadSyntax:
+      return "the line is malformed";
+    case proto::Error::kUnknownCommand:
+      return "the firmware has no such command";
+    case proto::Error::kMissingArgument:
+      return "a required argument is missing";
+    case proto::Error::kBadArgument:
+      return "an argument is unknown, repeated or one too many";
+    case proto::Error::kBadValue:
+      return "a value is not a number of the right form";
+    case proto::Error::kOutOfRange:
+      return "a value is out of range";
+    case proto::Error::kBusy:
+      return "a motion is still running";
+    case proto::Error::kAlarmLocked:
+      return "an alarm is latched";
+    case proto::Error::kWrongState:
+      return "not allowed in the board's present state";
+    case proto::Error::kRxOverflow:
+      return "the board's receive buffer overflowed";
+    case proto::Error::kNotSupported:
+      return "the configured hardware lacks it";
+    case proto::Error::kStorage:
+      return "the EEPROM did not keep the configuration";
+    case proto::Error::kNone:
+      break;
+  }
+  return "";
+}
+
 }  // namespace
 
 BoardError::BoardError(int code, const std::string& text, const std::string& command)
@@ -112,9 +152,15 @@ BoardLine BoardClient::command(const std::string& text) {
       if (reply->seq != seq_) continue;  // a late answer to an earlier try
       if (reply->word == "ok") return std::move(*reply);
       if (reply->word == "err") {
-        const std::string msg = reply->has("msg") ? reply->get("msg") : reply->raw;
-        throw BoardError(reply->has("code") ? static_cast<int>(reply->get_int("code")) : -1, msg,
-                         text);
+        // Not sent again: a line damaged on the way fails its checksum and is answered without
+        // a sequence number (above), so an err for this sequence is the board's verdict on the
+        // command itself (out_of_range, busy, ...). Turntable::send retries the few codes that
+        // an unchecked (checksum marker lost) damaged line can also produce.
+        const int code = reply->has("code") ? static_cast<int>(reply->get_int("code")) : -1;
+        const std::string why = meaning(code);
+        std::string msg = reply->has("msg") ? reply->get("msg") : reply->raw;
+        if (!why.empty()) msg += " (" + why + ")";
+        throw BoardError(code, msg, text);
       }
     }
     const bool saw_damage = our_line_damaged || damaged_seen_;
