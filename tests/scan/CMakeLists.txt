@@ -6,8 +6,8 @@ add_library(scan_fakes STATIC fake_turntable.cpp)
 target_link_libraries(scan_fakes PUBLIC scanhost_capture PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 add_executable(scan_tests
-  config_test.cpp shot_check_test.cpp scan_writer_test.cpp turntable_test.cpp scan_loop_test.cpp
-  scan_command_test.cpp)
+  config_test.cpp shot_check_test.cpp scan_writer_test.cpp scan_folder_hostile_test.cpp
+  turntable_test.cpp scan_loop_test.cpp scan_command_test.cpp)
 target_link_libraries(scan_tests PRIVATE scan_fakes scanhost_app scanhost_scanfolder
   opencv_core opencv_imgcodecs GTest::gtest_main)
 # The continuous-mode scans spin the fake platter in real time, a 2 s turn each.
@@ -31,29 +31,52 @@ target_compile_definitions(scan_sim_resume_tests PRIVATE SCANHOST_BINARY="$<TARG
 add_dependencies(scan_sim_resume_tests scanhost)
 scanner_gtest(scan_sim_resume_tests integration PROPERTIES TIMEOUT 300)
 
-# The binary: bad flags, a bad config, an absent port, a camera that cannot open. Each must exit
-# non-zero with a message naming what is wrong.
+# The binary as a user meets it: each bad input exits with its documented status
+# (docs/exit-status.md) and a message naming what is wrong.
 set(scan_tmp ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${scan_tmp})
 file(WRITE ${scan_tmp}/bad.toml "images = 80\n[shots]\nreshoot = 2\n")
+file(WRITE ${scan_tmp}/wrapping.toml "images = 4294967304\n")
+file(WRITE ${scan_tmp}/a-file "not a folder")
 file(WRITE ${scan_tmp}/pickup/0000.jpg "a folder camera opens on this (the port fails first)")
-function(scan_cli_test name expect)
+function(cli_test name status expect)
   string(JOIN " " arguments ${ARGN})
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:scanhost> ${arguments}"
-    "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+    "-DSTATUS=${status}" "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
   set_tests_properties(${name} PROPERTIES LABELS integration)
 endfunction()
-scan_cli_test(scan_cli_bad_flag "Could not convert: --images = many" scan --images many)
-scan_cli_test(scan_cli_bad_config "shots.reshoot is not a known key" scan --config ${scan_tmp}/bad.toml)
-scan_cli_test(scan_cli_bad_value "images must be in 1..3600" scan --images 0 --no-reconstruct)
-scan_cli_test(scan_cli_bad_direction "--direction must be .ccw. or .cw." scan --direction up)
-scan_cli_test(scan_cli_absent_port "scanhost-no-such-port" scan --port /dev/scanhost-no-such-port
+# 2: the command line or the configuration is wrong; nothing was done.
+cli_test(cli_unknown_flag 2 "The following argument was not expected: --no-such-flag" scan --no-such-flag)
+cli_test(cli_unknown_command 2 "A subcommand is required" fly)
+cli_test(cli_no_command 2 "A subcommand is required" "")
+cli_test(scan_cli_bad_flag 2 "Could not convert: --images = many" scan --images many)
+cli_test(cli_int_overflow 2 "--images" scan --images 4294967304)
+cli_test(cli_nan 2 "must be a finite number .is nan" scan --sim --sim-unplug-for nan)
+cli_test(cli_inf 2 "must be a finite number .is inf" scan --start-deg inf)
+cli_test(scan_cli_bad_config 2 "shots.reshoot is not a known key" scan --config ${scan_tmp}/bad.toml)
+cli_test(scan_cli_config_wraps 2 "images is out of range .is 4294967304" scan --config ${scan_tmp}/wrapping.toml)
+cli_test(scan_cli_bad_value 2 "images must be in 1..3600" scan --images 0 --no-reconstruct)
+cli_test(scan_cli_bad_direction 2 "--direction must be .ccw. or .cw." scan --direction up)
+cli_test(board_cli_bad_action 2 "usage: scanhost board" board fly)
+cli_test(sim_cli_open_bind 2 "without a token would let anyone on that network" sim --camera-bind 0.0.0.0 --duration 1)
+# 0: help and version.
+cli_test(cli_help 0 "Usage:" scan --help)
+# 1: it ran and failed; the message says why and what to do.
+cli_test(scan_cli_absent_port 1 "scanhost-no-such-port does not exist" scan --port /dev/scanhost-no-such-port
   --camera folder --camera-folder ${scan_tmp}/pickup --no-reconstruct)
-scan_cli_test(scan_cli_camera_cannot_open "no-such-video" scan --camera opencv
+cli_test(scan_cli_not_a_serial_port 1 "/dev/null is not a serial port" scan --port /dev/null
+  --camera folder --camera-folder ${scan_tmp}/pickup --no-reconstruct)
+cli_test(scan_cli_out_is_a_file 1 "is a file, not a folder: give another --out[\r\n]*$" scan --sim --out ${scan_tmp}/a-file
+  --no-reconstruct)
+cli_test(scan_cli_out_not_a_scan 1 "already exists and is not empty: give another --out[\r\n]*$" scan --sim
+  --out ${scan_tmp} --no-reconstruct)
+cli_test(scan_cli_camera_cannot_open 1 "no-such-video" scan --camera opencv
   --camera-source ${scan_tmp}/no-such-video.mp4 --no-reconstruct)
-scan_cli_test(scan_cli_resume_not_a_scan "not a scan folder" scan --resume ${scan_tmp})
-scan_cli_test(board_cli_bad_action "usage: scanhost board" board fly)
-scan_cli_test(board_cli_absent_port "scanhost-no-such-port" board --port /dev/scanhost-no-such-port info)
+cli_test(scan_cli_resume_not_a_scan 1 "not a scan folder" scan --resume ${scan_tmp})
+cli_test(board_cli_absent_port 1 "scanhost-no-such-port" board --port /dev/scanhost-no-such-port info)
+cli_test(board_cli_not_a_serial_port 1 "/dev/null is not a serial port" board --port /dev/null status)
+cli_test(reconstruct_cli_colmap_not_a_program 2 "'/etc/passwd' is not an executable program"
+  reconstruct ${scan_tmp}/pickup --out ${scan_tmp}/recon --colmap /etc/passwd)
 
 # bench-capture: a full scan's timing against the sum of its parts (see bench_capture.cpp).
 add_executable(bench_capture bench_capture.cpp)
@@ -75,3 +98,18 @@ else()
     "SKIP: the simavr scan needs libsimavr and the AVR cross build (turntable.elf)")
   set_tests_properties(scan_simavr_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:" LABELS e2e)
 endif()
+
+# Ctrl-C, SIGTERM and a full disk (a tmpfs; skipped where it cannot be mounted) against the real
+# binary's reconstruction of a small simulated scan, made once.
+set(hostile_script ${CMAKE_CURRENT_SOURCE_DIR}/reconstruct_hostile_test.sh)
+set(hostile_work ${CMAKE_CURRENT_BINARY_DIR}/reconstruct_hostile)
+foreach(case scan signals foreign-out full-disk)
+  add_test(NAME reconstruct_hostile_${case}
+    COMMAND bash ${hostile_script} $<TARGET_FILE:scanhost> ${hostile_work} ${case})
+  set_tests_properties(reconstruct_hostile_${case} PROPERTIES LABELS integration TIMEOUT 600
+    SKIP_RETURN_CODE 77)
+endforeach()
+set_tests_properties(reconstruct_hostile_scan PROPERTIES FIXTURES_SETUP hostile_scan)
+set_tests_properties(reconstruct_hostile_signals reconstruct_hostile_foreign-out
+  reconstruct_hostile_full-disk PROPERTIES
+  FIXTURES_REQUIRED hostile_scan RESOURCE_LOCK hostile_scan)

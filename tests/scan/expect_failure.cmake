@@ -1,8 +1,12 @@
-# Runs COMMAND (a ;-list) and passes when it exits non-zero and its output matches EXPECT.
+# Runs COMMAND (a ;-list) and passes when it exits with STATUS (any non-zero one when STATUS is
+# not given) and its output matches EXPECT.
 separate_arguments(args UNIX_COMMAND "${COMMAND}")
 execute_process(COMMAND ${args} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("exit status ${status}\n${out}${err}")
-if(status EQUAL 0)
+if(DEFINED STATUS AND NOT status STREQUAL STATUS)
+  message(FATAL_ERROR "expected exit status ${STATUS}")
+endif()
+if(status EQUAL 0 AND NOT STATUS STREQUAL "0")
   message(FATAL_ERROR "expected a non-zero exit status")
 endif()
 if(NOT "${out}${err}" MATCHES "${EXPECT}")

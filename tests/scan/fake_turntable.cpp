@@ -152,6 +152,16 @@ void FakeTurntable::write(const std::string& bytes) {
   }
 }
 
+void FakeTurntable::press_estop() {
+  const double t = std::chrono::duration<double>(Clock::now() - start_).count();
+  from_ = to_ = true_angle();
+  spin_deg_s_ = 0;
+  move_end_ = t;
+  done_seq_.reset();
+  alarm_ = "estop";
+  emit("@alarm", std::nullopt, "code=1 msg=estop");
+}
+
 void FakeTurntable::execute(const proto::Line& line) {
   const double t = std::chrono::duration<double>(Clock::now() - start_).count();
   const std::string verb(line.word, line.word_len);
@@ -159,9 +169,18 @@ void FakeTurntable::execute(const proto::Line& line) {
   if (verb == "STATUS") {
     const bool busy =
         spin_deg_s_ != 0 || (done_seq_ && t < move_end_ + settle_ms / 1000.0) || t < move_end_;
-    const char* state = held_ ? "hold" : busy ? "moving" : "idle";
+    const char* state = !alarm_.empty() ? "alarm" : held_ ? "hold" : busy ? "moving" : "idle";
     return reply("ok", line,
-                 std::string("state=") + state + " deg=" + milli(reported(true_angle())));
+                 std::string("state=") + state + " deg=" + milli(reported(true_angle())) +
+                     " alarm=" + (alarm_.empty() ? "none" : alarm_));
+  }
+  if (verb == "CLEAR") {
+    if (estop_held) return reply("err", line, "code=11 msg=alarm_locked");
+    alarm_.clear();
+    return reply("ok", line, "");
+  }
+  if (!alarm_.empty() && (verb == "MOVE" || verb == "HOME" || verb == "SPIN")) {
+    return reply("err", line, "code=11 msg=alarm_locked");
   }
   if (verb == "MOVE" || verb == "HOME") {
     if (spin_deg_s_ != 0) return reply("err", line, "code=12 msg=wrong_state");
@@ -190,8 +209,9 @@ void FakeTurntable::execute(const proto::Line& line) {
     held_spin_deg_s_ = 0;
     motion_seconds_ += duration + settle_ms / 1000.0;
     done_seq_ = line.seq;
-    ++moves_;
-    return reply("ok", line, verb == "MOVE" ? "session=" + std::to_string(session_) : "");
+    reply("ok", line, verb == "MOVE" ? "session=" + std::to_string(session_) : "");
+    if (moves_++ == estop_at_move) press_estop();
+    return;
   }
   if (verb == "SPIN") {
     spin_from_ = from_ = to_ = true_angle();

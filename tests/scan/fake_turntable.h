@@ -33,6 +33,10 @@ class FakeTurntable : public serial::ByteStream {
   // motion waits in a feed hold, reported by STATUS, until `~` arrives.
   int hold_at_command = -1;
   bool has_home_switch = true;
+  // The e-stop is pressed once this MOVE or HOME (0-based) is accepted: the motion stops,
+  // `@alarm code=1 msg=estop` comes instead of `@done`, motion is refused (11) until CLEAR.
+  int estop_at_move = -1;
+  bool estop_held = false;  // the button stays pressed: CLEAR is refused too
   unsigned seed = 1;
 
   FakeTurntable();
@@ -56,6 +60,7 @@ class FakeTurntable : public serial::ByteStream {
   void reply(const std::string& word, const proto::Line& line, const std::string& fields);
   void emit(const std::string& word, std::optional<uint16_t> seq, const std::string& fields);
   void boot(bool banner = true);
+  void press_estop();
   double reported(double physical) const { return physical - offset_; }
 
   proto::LineReaderWithBuffer<proto::kMaxCommandLine> reader_;
@@ -68,7 +73,8 @@ class FakeTurntable : public serial::ByteStream {
   double spin_deg_s_ = 0, spin_since_ = 0, spin_from_ = 0, next_pos_ = 0;
   double offset_ = 0;  // physical minus firmware angle: what a reset loses
   std::optional<uint16_t> last_seq_;
-  int session_ = 0;  // SESSION id=, forgotten on reset
+  int session_ = 0;    // SESSION id=, forgotten on reset
+  std::string alarm_;  // the latched alarm's name, empty when none
   std::string last_reply_;
   int commands_ = 0;
   int moves_ = 0;

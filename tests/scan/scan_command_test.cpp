@@ -7,6 +7,7 @@
 
 #include "app/board_command.h"
 #include "fake_turntable.h"
+#include "scanfolder/scan_writer.h"
 #include "test_files.h"
 
 namespace {
@@ -147,6 +148,60 @@ TEST(ScanCommand, ExistingOutputFolderIsNeverOverwritten) {
   const Outcome again = scan(request(dir, 2), board2);
   EXPECT_EQ(again.status, 1);
   EXPECT_NE(again.err.find("already exists"), std::string::npos) << again.err;
+}
+
+// A latched alarm cannot be resumed past: the scan says which alarm, its cause and the two
+// commands, in order; `board clear` is refused while the button is held, then clears it.
+TEST(ScanCommand, AnAlarmSaysItsCauseAndTheCommandThatClearsIt) {
+  const fs::path dir = fresh_dir("alarm");
+  fakes::FakeTurntable board;
+  board.estop_at_move = 4;  // HOME, then shots 0..2 taken
+  board.estop_held = true;
+  app::ScanRequest homed = request(dir, 6);
+  homed.home = true;
+  const Outcome stopped = scan(homed, board);
+  EXPECT_EQ(stopped.status, 1);
+  EXPECT_NE(stopped.err.find("latched alarm estop: the e-stop button was pressed"),
+            std::string::npos)
+      << stopped.err;
+  const size_t clear = stopped.err.find("1. scanhost board clear");
+  const size_t resume = stopped.err.find("2. scanhost scan --resume " + dir.string());
+  EXPECT_NE(clear, std::string::npos) << stopped.err;
+  EXPECT_GT(resume, clear) << stopped.err;
+  EXPECT_EQ(scanfolder::ScanFolder::open_for_resume(dir).next_index(), 3);
+
+  app::BoardRequest r;
+  r.boot_timeout_ms = 50;
+  r.action = {"clear"};
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_board(r, fakes::fake_link(board), out, err), 1);
+  EXPECT_NE(err.str().find("alarm estop cannot be cleared yet"), std::string::npos) << err.str();
+  r.action = {"move", "10"};
+  std::ostringstream move_out, move_err;
+  EXPECT_EQ(app::run_board(r, fakes::fake_link(board), move_out, move_err), 1);
+  EXPECT_NE(move_err.str().find("until `scanhost board clear`"), std::string::npos)
+      << move_err.str();
+  board.estop_held = false;
+  r.action = {"clear"};
+  std::ostringstream cleared, no_err;
+  EXPECT_EQ(app::run_board(r, fakes::fake_link(board), cleared, no_err), 0) << no_err.str();
+  EXPECT_NE(cleared.str().find("alarm estop cleared"), std::string::npos) << cleared.str();
+
+  app::ScanRequest again;
+  again.resume = dir.string();
+  again.no_reconstruct = true;
+  const Outcome resumed = scan(again, board);
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("homing again"), std::string::npos) << "steps may have been lost";
+  EXPECT_NE(resumed.out.find("scan complete: 6/6"), std::string::npos) << resumed.out;
+
+  // Without --home there is no way back to the scan's angles: a new scan is what to do.
+  const fs::path unhomed_dir = fresh_dir("alarm_unhomed");
+  fakes::FakeTurntable unhomed;
+  unhomed.estop_at_move = 1;
+  const Outcome lost = scan(request(unhomed_dir, 6), unhomed);
+  EXPECT_EQ(lost.status, 1);
+  EXPECT_NE(lost.err.find("2. a new scan, with --home"), std::string::npos) << lost.err;
 }
 
 TEST(BoardCommand, MovesAndReportsTheAngle) {

@@ -92,9 +92,10 @@ TEST(ScanFolder, ReadsManifestJournalAndBackground) {
              "{\"index\": 0, \"file\": \"images/0000.jpg\", \"commanded_deg\": 0.0, "
              "\"reported_deg\": 0.05}\n\n"
              "{\"index\": 1, \"file\": \"images/0001.jpg\", \"commanded_deg\": 180.0}\n");
-  write_file(root / "images/0000.jpg", "x");
-  write_file(root / "images/0001.jpg", "x");
-  write_file(root / "background.jpg", "x");
+  const std::string jpeg_markers = "\xFF\xD8 only the markers a reader checks \xFF\xD9";
+  write_file(root / "images/0000.jpg", jpeg_markers);
+  write_file(root / "images/0001.jpg", jpeg_markers);
+  write_file(root / "background.jpg", jpeg_markers);
   const scanfolder::ScanInput input = scanfolder::open_input(root);
   EXPECT_TRUE(input.is_scan_folder);
   ASSERT_EQ(input.shots.size(), 2u);

@@ -6,6 +6,7 @@ add_executable(simcam_tests
   exposure_test.cpp
   ground_truth_test.cpp
   network_camera_test.cpp
+  hostile_camera_test.cpp
   camera_faults_test.cpp
   camera_model_test.cpp)
 target_link_libraries(simcam_tests PRIVATE scanhost_sim_camera opencv_features2d GTest::gtest_main)

@@ -23,7 +23,7 @@ Outcomes run(const sim::CameraFaults& faults, int n) {
   sim::CameraServer server(o, [&] { return card; });
   camera::NetworkCameraOptions c;
   c.port = server.port();
-  c.reply_timeout_ms = 250;  // a normal reply takes a few ms, even on a loaded machine
+  c.capture_timeout_ms = 250;  // a normal reply takes a few ms, even on a loaded machine
   camera::NetworkCamera cam(c);
   Outcomes out;
   for (int i = 0; i < n; ++i) {

@@ -36,7 +36,7 @@ sim::CameraServerOptions local_options() {
 camera::NetworkCameraOptions client_for(const sim::CameraServer& server) {
   camera::NetworkCameraOptions o;
   o.port = server.port();
-  o.reply_timeout_ms = 2000;
+  o.capture_timeout_ms = 2000;
   return o;
 }
 
@@ -130,7 +130,7 @@ TEST(NetworkCamera, SilentCameraTimesOut) {
   o.faults.timeout_rate = 1;
   sim::CameraServer server(o, test_card);
   camera::NetworkCameraOptions c = client_for(server);
-  c.reply_timeout_ms = 300;
+  c.capture_timeout_ms = 300;
   camera::NetworkCamera cam(c);
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_NE(capture_error(cam).find("no answer in time"), std::string::npos);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "capture/port_choice.h"
+#include "util/printable.h"
 
 namespace app {
 namespace {
@@ -27,9 +28,25 @@ void print_fields(const board::BoardLine& line, std::ostream& out) {
     out << key << (value.empty() ? "" : "=" + value) << "\n";
 }
 
+// CLEAR, refused while the alarm's cause persists (the e-stop still pressed).
+void clear_alarm(capture::Turntable& turntable, std::ostream& out) {
+  const board::BoardLine before = turntable.command("STATUS");
+  const std::string alarm = before.has("alarm") ? before.get("alarm") : "none";
+  try {
+    turntable.command("CLEAR");
+  } catch (const capture::AlarmLatched&) {
+    throw std::runtime_error("alarm " + util::printable(alarm, 40) +
+                             " cannot be cleared yet: its cause is still there (" +
+                             capture::alarm_advice(alarm) + ")");
+  }
+  out << (alarm == "none" ? "no alarm was latched" : "alarm " + alarm + " cleared")
+      << "; the board no longer counts as homed (steps may have been lost): scan with --home "
+         "to find the switch again\n";
+}
+
 const char* kUsage =
-    "usage: scanhost board info | status | home | move DEG | spin RPM | stop | config get [KEY] | "
-    "config set KEY VALUE";
+    "usage: scanhost board info | status | home | move DEG | spin RPM | stop | clear | "
+    "config get [KEY] | config set KEY VALUE";
 
 }  // namespace
 
@@ -39,7 +56,8 @@ int run_board(const BoardRequest& request, std::unique_ptr<capture::Link> link, 
   const std::string verb = a.empty() ? "" : a[0];
   double number = 0;
   const bool plain =
-      (verb == "info" || verb == "status" || verb == "home" || verb == "stop") && a.size() == 1;
+      (verb == "info" || verb == "status" || verb == "home" || verb == "stop" || verb == "clear") &&
+      a.size() == 1;
   const bool numeric =
       (verb == "move" || verb == "spin") && a.size() == 2 && parse_number(a[1], &number);
   const bool get = verb == "config" && (a.size() == 2 || a.size() == 3) && a[1] == "get";
@@ -62,6 +80,7 @@ int run_board(const BoardRequest& request, std::unique_ptr<capture::Link> link, 
     if (verb == "status") print_fields(turntable.command("STATUS"), out);
     if (verb == "home") turntable.home();
     if (verb == "stop") turntable.command("STOP");
+    if (verb == "clear") clear_alarm(turntable, out);
     if (verb == "move") out << "deg=" << milli(turntable.move_to(number)) << "\n";
     if (verb == "spin") turntable.spin(number);
     if (get && a.size() == 3) print_fields(turntable.command("GET " + a[2]), out);
@@ -83,9 +102,10 @@ void add_board_command(CLI::App& app, int* exit_code) {
   auto request = std::make_shared<BoardRequest>();
   CLI::App* sub = app.add_subcommand(
       "board",
-      "Talk to the board by hand: info, status, home, move DEG, spin RPM, stop, config get|set");
+      "Talk to the board by hand: info, status, home, move DEG, spin RPM, stop, clear, "
+      "config get|set");
   sub->add_option("action", request->action,
-                  "info | status | home | move DEG | spin RPM | stop | "
+                  "info | status | home | move DEG | spin RPM | stop | clear | "
                   "config get [KEY] | config set KEY VALUE");
   sub->add_option("--port", request->port, "Serial port, or auto (default): the one board found");
   sub->add_option("--baud", request->baud, "Serial speed (default 115200)");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/board_command.h"
+#include "app/number_flags.h"
 #include "app/ports_command.h"
 #include "app/reconstruct_command.h"
 #include "app/scan_command.h"
@@ -25,7 +26,14 @@ int main(int argc, char** argv) {
   app::add_board_command(app, &exit_code);
   app::add_reconstruct_command(app, &exit_code);
   app::add_calibrate_command(app, &exit_code);
+  app::refuse_non_finite_numbers(app);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 prints help and --version as a "parse error" with code 0; every real one is a bad
+    // command line, which exits 2 like every other command's bad flags (docs/exit-status.md).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   return exit_code;
 }

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "colmap/runner.h"
 #include "pipeline/reconstruction.h"
 
 namespace app {
@@ -64,7 +65,10 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
                   "Match each image with this many on either side")
       ->check(CLI::Range(1, 1000));
   sub->add_option("--threads", command->threads, "Threads for COLMAP (-1: all cores)");
-  sub->add_option("--colmap", command->colmap, "COLMAP program");
+  sub->add_option("--colmap", command->colmap, "COLMAP program")
+      ->check(CLI::Validator(
+          [](std::string& program) { return colmap::program_problem(program).value_or(""); }, "",
+          "colmap"));
   sub->add_flag("!--sparse-only", command->dense, "Stop after the sparse model (no dense cloud)");
   sub->add_flag("--mesh", command->mesh, "Also a Poisson mesh (mesh.ply) from the cleaned cloud");
   sub->add_flag("!--keep-platter", command->remove_platter,

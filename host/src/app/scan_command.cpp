@@ -1,5 +1,6 @@
 #include "app/scan_command.h"
 
+#include <cstdlib>
 #include <iostream>
 
 #include "profile/machine_profile.h"
@@ -19,6 +20,8 @@ config::ScanConfig resolve_config(const ScanRequest& r) {
   config::ScanConfig c;
   c.profile = SCANNER_DEFAULT_PROFILE;
   if (!r.config_file.empty()) config::load_scan_config(r.config_file, &c);
+  if (const char* token = std::getenv(config::kCameraTokenVariable)) c.camera.token = token;
+  override_with(r.camera_token, &c.camera.token);
   if (r.profile) c.profile = *r.profile;
   override_with(r.port, &c.port);
   override_with(r.mode, &c.mode);
@@ -91,6 +94,8 @@ void add_scan_command(CLI::App& app, int* exit_code) {
   sub->add_option("--reshoots", r->reshoots, "Re-shoots of a failed or rejected shot (default 3)");
   sub->add_option("--camera", r->camera, "network (default), opencv, gphoto2, gpio or folder");
   sub->add_option("--camera-address", r->camera_address, "network camera host:port");
+  sub->add_option("--camera-token", r->camera_token,
+                  "network: the camera's token (better: SCANHOST_CAMERA_TOKEN, not seen by ps)");
   sub->add_option("--camera-source", r->camera_source,
                   "opencv: device (0, /dev/video0), stream URL or file");
   sub->add_option("--camera-folder", r->camera_folder,

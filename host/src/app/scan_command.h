@@ -25,7 +25,7 @@ struct ScanRequest {
   SimulatorFlags sim_flags;  // --sim-*
   // Overrides of config keys, set only when their flag was given.
   std::optional<std::string> profile, port, direction, mode, camera, camera_address, camera_source,
-      camera_folder, gpio_chip;
+      camera_folder, gpio_chip, camera_token;
   std::optional<int> images, baud, settle_ms, reshoots, gpio_line, pulse_ms, camera_timeout_ms;
   std::optional<double> start_deg, spin_rpm;
   bool home = false;

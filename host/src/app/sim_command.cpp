@@ -4,11 +4,14 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
 
+#include "camera/network_socket.h"
+#include "config/scan_config.h"
 #include "sim/scene.h"
 #include "sim/simulator.h"
 
@@ -32,6 +35,7 @@ struct SimFlags {
   double stall_deg = 0;
   double duration_s = 0;
   bool no_camera = false;
+  bool camera_allow_no_token = false;
 };
 
 // The one-line summary printed at exit (and read by the tests).
@@ -56,6 +60,20 @@ int run_sim(SimFlags& flags, CLI::App& sub) {
     SimOptions options = simulator_options(flags.simulator);
     if (sub.count("--stall-at") > 0) options.mechanical.stall_deg = flags.stall_deg;
     options.camera.enabled = !flags.no_camera;
+    sim::CameraServerOptions& server = options.camera.server;
+    if (server.token.empty()) {
+      if (const char* token = std::getenv(config::kCameraTokenVariable)) server.token = token;
+    }
+    server.allow_open_network = flags.camera_allow_no_token;
+    if (options.camera.enabled && server.token.empty() && !server.allow_open_network &&
+        !camera::net::is_loopback_address(server.bind_address)) {
+      std::cerr << "scanhost sim: --camera-bind " << server.bind_address
+                << " without a token would let anyone on that network take pictures: give one "
+                   "(--camera-token, or "
+                << config::kCameraTokenVariable
+                << ") or pass --camera-allow-no-token to run an open camera\n";
+      return 2;
+    }
     Simulator simulator(options);
     // Before the lines that tell a parent the simulator is up: it may stop us right after them.
     std::signal(SIGINT, on_signal);
@@ -133,7 +151,12 @@ void add_sim_command(CLI::App& app, int* exit_code) {
       ->group(camera);
   sub->add_option("--camera-bind", c.server.bind_address, "Address the camera server binds to")
       ->group(camera);
-  sub->add_option("--camera-token", c.server.token, "Shared token the camera's clients must send")
+  sub->add_option("--camera-token", c.server.token,
+                  "Shared token the camera's clients must send (also " +
+                      std::string(config::kCameraTokenVariable) + ")")
+      ->group(camera);
+  sub->add_flag("--camera-allow-no-token", flags->camera_allow_no_token,
+                "Let a camera bound beyond loopback run without a token")
       ->group(camera);
   sub->add_option("--focal", c.settings.focal_px,
                   "Focal length, pixels at the profile's image size")

@@ -74,6 +74,20 @@ void add_simulator_flags(CLI::App& command, SimulatorFlags& flags, const std::st
                   "The bunny's PLY mesh (default " + default_bunny_mesh() + ")")
       ->group(group);
   command
+      .add_option(name("object-scale"), flags.object_scale,
+                  "Every object at this fraction of its size (default 1)")
+      ->check(CLI::Range(0.05, 2.0))
+      ->group(group);
+  command
+      .add_option(name("platter-tilt"), c.scene.platter_tilt_deg,
+                  "The platter's top leans this many degrees off the rotation axis: it wobbles")
+      ->check(CLI::Range(-10.0, 10.0))
+      ->group(group);
+  command
+      .add_flag(name("printed-platter"), c.scene.printed_platter,
+                "A printed, high-contrast pattern on the platter instead of the rubber mat")
+      ->group(group);
+  command
       .add_option(name("width"), c.settings.width,
                   "The virtual camera's width (default: the profile's)")
       ->check(CLI::Range(64, 8192))
@@ -101,6 +115,7 @@ sim::SimOptions simulator_options(const SimulatorFlags& flags) {
     placed.kind = sim::parse_object_kind(objects[i]);
     const float x = spacing * (static_cast<float>(i) - (objects.size() - 1) / 2.0f);
     placed.offset_mm = Eigen::Vector2f(x, 0);
+    placed.scale = flags.object_scale;
     c.scene.objects.push_back(placed);
   }
   return o;

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "protocol/codes.h"
+#include "util/printable.h"
 
 namespace board {
 namespace {
@@ -75,7 +76,7 @@ std::string meaning(int code) {
 
 BoardError::BoardError(int code, const std::string& text, const std::string& command)
     : std::runtime_error("board refused '" + command + "': error " + std::to_string(code) + " " +
-                         text),
+                         util::printable(text, 200)),
       code_(code) {}
 
 BoardClient::BoardClient(serial::ByteStream& stream, ClientOptions options)

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "camera/folder_camera.h"
+#include "util/stop_signal.h"
 
 namespace camera {
 namespace {
@@ -110,6 +111,7 @@ Frame GpioShutterCamera::capture() {
       std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.timeout_ms);
   while (std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(options_.poll_ms));
+    util::throw_if_stopped();  // Ctrl-C while waiting for the picture
     const auto now = std::chrono::steady_clock::now();
     for (const std::filesystem::path& path : list_images(pickup_folder_)) {
       if (before.count(path)) continue;

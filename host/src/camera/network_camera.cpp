@@ -3,12 +3,18 @@
 #include <zlib.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <chrono>
+
+#include "camera/camera_reply.h"
 #include "camera/network_socket.h"
+#include "util/stop_signal.h"
 
 namespace camera {
 namespace pc = proto::camera;
 using net::NetError;
 using nlohmann::json;
+using Clock = std::chrono::steady_clock;
 
 struct NetworkCamera::Exchange {
   net::Socket socket;
@@ -60,18 +66,37 @@ std::string NetworkCamera::describe() const {
   return "network camera " + options_.host + ":" + std::to_string(options_.port);
 }
 
+std::string NetworkCamera::timed_out() const {
+  return describe() + ": no answer in time: no whole reply within " +
+         std::to_string(options_.capture_timeout_ms) +
+         " ms (the deadline of one capture, --camera-timeout-ms)";
+}
+
 NetworkCamera::Exchange NetworkCamera::request(const json& request) {
   const std::string who = describe();
+  const auto deadline = Clock::now() + std::chrono::milliseconds(options_.capture_timeout_ms);
+  const auto left = [&](uint32_t limit_ms) {
+    const auto ms =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    return static_cast<uint32_t>(std::clamp<int64_t>(ms, 0, limit_ms));
+  };
   Exchange x;
+  std::string header;
   try {
-    x.socket = net::connect_tcp(options_.host, options_.port, options_.connect_timeout_ms);
+    x.socket = net::connect_tcp(options_.host, options_.port, left(options_.connect_timeout_ms),
+                                util::stop_fd());
     const std::string line = request.dump() + "\n";
-    net::write_all(x.socket.fd(), line.data(), line.size(), options_.transfer_timeout_ms);
-    x.reader = std::make_unique<net::Reader>(x.socket.fd());
-    const std::string header = x.reader->line(pc::kMaxHeaderBytes, options_.reply_timeout_ms);
-    x.header = json::parse(header, nullptr, false);
+    net::write_all(x.socket.fd(), line.data(), line.size(), left(options_.transfer_timeout_ms),
+                   util::stop_fd());
+    x.reader = std::make_unique<net::Reader>(x.socket.fd(), util::stop_fd(), deadline);
+    // The reader's deadline ends it: the line's own timeout lies beyond it, never first.
+    header = x.reader->line(pc::kMaxHeaderBytes, options_.capture_timeout_ms + 1000);
   } catch (const NetError& e) {
     switch (e.kind()) {
+      case NetError::Kind::kDeadline:
+        throw CameraError(timed_out());
+      case NetError::Kind::kStopped:
+        throw util::Interrupted();
       case NetError::Kind::kRefused:
         throw CameraError(who + ": connection refused (is the camera app or simulator running?)");
       case NetError::Kind::kReset:
@@ -84,15 +109,10 @@ NetworkCamera::Exchange NetworkCamera::request(const json& request) {
         throw CameraError(who + ": " + e.what());
     }
   }
-  if (x.header.is_discarded() || !x.header.is_object()) {
-    throw CameraError(who + ": the reply header is not a JSON object");
-  }
-  if (x.header.value("v", 0) != pc::kVersion) {
-    throw CameraError(who + ": the reply is not protocol version 1");
-  }
-  if (!x.header.value("ok", false)) {
-    throw CameraError(who + ": " + x.header.value("error", std::string("error")) + ": " +
-                      x.header.value("message", std::string()));
+  try {
+    x.header = parse_reply_header(header);
+  } catch (const CameraError& e) {
+    throw CameraError(who + ": " + e.what());
   }
   return x;
 }
@@ -111,42 +131,33 @@ Frame NetworkCamera::capture() {
               {"max_bytes", options_.max_image_bytes}};
   if (!options_.token.empty()) req["token"] = options_.token;
   Exchange x = request(req);
-  const json& h = x.header;
-  if (!h.contains("size") || !h["size"].is_number_unsigned() || !h.contains("crc32") ||
-      !h["crc32"].is_number_unsigned() || h.value("format", std::string()) != "jpeg") {
-    throw CameraError(who + ": the capture reply lacks size, crc32 or format \"jpeg\"");
-  }
-  const uint64_t size = h["size"].get<uint64_t>();
-  if (size == 0 || size > options_.max_image_bytes) {
-    throw CameraError(who + ": the camera announces " + std::to_string(size) +
-                      " image bytes; at most " + std::to_string(options_.max_image_bytes) +
-                      " are accepted");
+  CaptureHeader h;
+  try {
+    h = read_capture_header(x.header, options_.max_image_bytes);
+  } catch (const CameraError& e) {
+    throw CameraError(who + ": " + e.what());
   }
   Frame frame;
   try {
-    frame.encoded = x.reader->bytes(size, options_.transfer_timeout_ms);
+    frame.encoded = x.reader->bytes(h.size, options_.transfer_timeout_ms);
   } catch (const NetError& e) {
+    if (e.kind() == NetError::Kind::kStopped) throw util::Interrupted();
+    if (e.kind() == NetError::Kind::kDeadline) throw CameraError(timed_out());
     throw CameraError(who + ": the image transfer broke off: " + e.what());
   }
   const uLong crc =
       crc32(crc32(0L, Z_NULL, 0), frame.encoded.data(), static_cast<uInt>(frame.encoded.size()));
-  if (crc != h["crc32"].get<uint64_t>()) {
-    throw CameraError(who + ": corrupt image: CRC-32 mismatch");
-  }
+  if (crc != h.crc32) throw CameraError(who + ": corrupt image: CRC-32 mismatch");
   const auto& e = frame.encoded;
   const bool markers = e.size() >= 4 && e[0] == 0xFF && e[1] == 0xD8 && e[e.size() - 2] == 0xFF &&
                        e[e.size() - 1] == 0xD9;
   const cv::Mat decoded = markers ? cv::imdecode(e, cv::IMREAD_UNCHANGED) : cv::Mat();
   if (decoded.empty()) throw CameraError(who + ": corrupt image: not a decodable JPEG");
-  if (decoded.cols != h.value("width", -1) || decoded.rows != h.value("height", -1)) {
+  if (decoded.cols != h.width || decoded.rows != h.height) {
     throw CameraError(who + ": the JPEG's size differs from the announced width and height");
   }
   frame.extension = ".jpg";
-  if (h.contains("metadata") && h["metadata"].is_object()) {
-    for (const auto& [key, value] : h["metadata"].items()) {
-      frame.metadata[key] = value.is_string() ? value.get<std::string>() : value.dump();
-    }
-  }
+  frame.metadata = std::move(h.metadata);
   frame.metadata["width"] = std::to_string(decoded.cols);
   frame.metadata["height"] = std::to_string(decoded.rows);
   frame.metadata["crc32"] = std::to_string(crc);

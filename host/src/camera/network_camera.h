@@ -19,8 +19,9 @@ struct NetworkCameraOptions {
   std::string token;  // sent when not empty
   size_t max_image_bytes = proto::camera::kDefaultMaxImageBytes;
   uint32_t connect_timeout_ms = proto::camera::kConnectTimeoutMs;
-  uint32_t reply_timeout_ms = proto::camera::kReplyTimeoutMs;
-  uint32_t transfer_timeout_ms = proto::camera::kTransferTimeoutMs;
+  // One deadline for a whole request: connect, exposure, header and every image byte.
+  uint32_t capture_timeout_ms = proto::camera::kCaptureTimeoutMs;
+  uint32_t transfer_timeout_ms = proto::camera::kTransferTimeoutMs;  // longest pause in the image
 };
 
 // "host:port", "host" (default port) or "[v6addr]:port" into options; throws CameraError.
@@ -34,7 +35,8 @@ class NetworkCamera : public Camera {
   // One `capture` request. The frame's metadata holds the reply's metadata (strings as they
   // are, other values as JSON text) plus "width", "height" and "crc32". Throws CameraError
   // naming the camera and what went wrong: refused, timed out, camera error code, image too
-  // large, checksum mismatch, not a decodable JPEG of the announced size.
+  // large, checksum mismatch, not a decodable JPEG of the announced size; util::Interrupted
+  // at once when Ctrl-C (util/stop_signal.h) comes during any wait.
   Frame capture() override;
   // The camera's `info` reply (name, width, height, max_image_bytes, token_required, ...).
   nlohmann::json info();
@@ -42,6 +44,7 @@ class NetworkCamera : public Camera {
  private:
   struct Exchange;
   Exchange request(const nlohmann::json& request);
+  std::string timed_out() const;
   NetworkCameraOptions options_;
   uint64_t next_id_ = 1;
 };

@@ -71,7 +71,7 @@ void Socket::reset() {
   ::close(release());
 }
 
-Socket connect_tcp(const std::string& host, uint16_t port, uint32_t timeout_ms) {
+Socket connect_tcp(const std::string& host, uint16_t port, uint32_t timeout_ms, int stop_fd) {
   const std::string where = host + ":" + std::to_string(port);
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
@@ -91,7 +91,14 @@ Socket connect_tcp(const std::string& host, uint16_t port, uint32_t timeout_ms) 
       last_error = errno;
       continue;
     }
-    if (!wait_for(s.fd(), POLLOUT, -1, timeout_ms)) {
+    bool connected = false;
+    try {
+      connected = wait_for(s.fd(), POLLOUT, stop_fd, timeout_ms);
+    } catch (const NetError&) {
+      freeaddrinfo(found);
+      throw;
+    }
+    if (!connected) {
       freeaddrinfo(found);
       throw NetError(Kind::kTimeout,
                      where + ": no connection within " + std::to_string(timeout_ms) + " ms");
@@ -134,6 +141,13 @@ Socket listen_tcp(const std::string& bind_address, uint16_t port) {
   return s;
 }
 
+bool is_loopback_address(const std::string& address) {
+  in_addr v4{};
+  if (inet_pton(AF_INET, address.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  return inet_pton(AF_INET6, address.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
+}
+
 uint16_t local_port(const Socket& socket) {
   sockaddr_storage addr{};
   socklen_t len = sizeof addr;
@@ -145,7 +159,18 @@ uint16_t local_port(const Socket& socket) {
 }
 
 size_t Reader::fill(uint32_t timeout_ms) {
+  bool deadline_first = false;  // the deadline comes before this read's own timeout
+  if (deadline_ != Deadline::max()) {
+    const auto now = Clock::now();
+    if (now >= deadline_) throw NetError(Kind::kDeadline, "the deadline passed");
+    const int64_t left = std::chrono::ceil<std::chrono::milliseconds>(deadline_ - now).count();
+    if (left <= static_cast<int64_t>(timeout_ms)) {
+      timeout_ms = static_cast<uint32_t>(left);
+      deadline_first = true;
+    }
+  }
   if (!wait_for(fd_, POLLIN, stop_fd_, timeout_ms)) {
+    if (deadline_first) throw NetError(Kind::kDeadline, "the deadline passed");
     throw NetError(Kind::kTimeout, "no data within " + std::to_string(timeout_ms) + " ms");
   }
   uint8_t chunk[65536];
@@ -204,10 +229,10 @@ bool Reader::wait_readable(uint32_t timeout_ms) {
   return buffer_.size() > start_ || wait_for(fd_, POLLIN, stop_fd_, timeout_ms);
 }
 
-void write_all(int fd, const void* data, size_t n, uint32_t timeout_ms) {
+void write_all(int fd, const void* data, size_t n, uint32_t timeout_ms, int stop_fd) {
   const auto* p = static_cast<const uint8_t*>(data);
   while (n > 0) {
-    if (!wait_for(fd, POLLOUT, -1, timeout_ms)) {
+    if (!wait_for(fd, POLLOUT, stop_fd, timeout_ms)) {
       throw NetError(Kind::kTimeout, "peer took no data for " + std::to_string(timeout_ms) + " ms");
     }
     const ssize_t w = ::send(fd, p, n, MSG_NOSIGNAL | MSG_DONTWAIT);

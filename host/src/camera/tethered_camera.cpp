@@ -6,6 +6,8 @@
 #include <cstring>
 #include <thread>
 
+#include "util/stop_signal.h"
+
 namespace camera {
 namespace {
 
@@ -127,6 +129,7 @@ Frame TetheredCamera::capture() {
       if (e.busy() && busy < options_.busy_retries) {
         ++busy;
         std::this_thread::sleep_for(std::chrono::milliseconds(options_.busy_wait_ms));
+        util::throw_if_stopped();
         continue;
       }
       if (e.io() && !reconnected) {

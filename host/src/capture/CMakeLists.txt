@@ -4,7 +4,8 @@ find_package(JPEG REQUIRED)  # shot checks: scaled, strict decoding
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(spdlog CONFIG REQUIRED)
 add_library(scanhost_capture STATIC
-  camera_factory.cpp port_choice.cpp progress.cpp scan_loop.cpp shot_check.cpp turntable.cpp)
+  board_alarm.cpp camera_factory.cpp port_choice.cpp progress.cpp scan_loop.cpp shot_check.cpp
+  turntable.cpp)
 target_include_directories(scanhost_capture PUBLIC ${SCANHOST_SRC} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(scanhost_capture
   PUBLIC scanhost_board scanhost_camera scanhost_config scanhost_scanfolder scanhost_util

@@ -24,7 +24,8 @@ std::unique_ptr<camera::Camera> open_camera(const config::CameraConfig& c) {
   }
   if (c.backend == "network") {
     camera::NetworkCameraOptions options = camera::parse_camera_address(c.address);
-    options.reply_timeout_ms = static_cast<uint32_t>(c.timeout_ms);
+    options.capture_timeout_ms = static_cast<uint32_t>(c.timeout_ms);
+    options.token = c.token;
     return std::make_unique<camera::NetworkCamera>(options);
   }
   throw camera::CameraError("unknown camera backend \"" + c.backend + "\"");

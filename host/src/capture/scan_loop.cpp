@@ -159,6 +159,10 @@ ScanSummary run_capture(scanfolder::ScanFolder& folder, Turntable& turntable,
   } catch (const Interrupted&) {
     turntable.stop();
     summary.interrupted = true;
+  } catch (const AlarmLatched&) {
+    turntable.stop();
+    turntable.forget_session();
+    throw;
   } catch (...) {
     turntable.stop();
     throw;

@@ -10,6 +10,7 @@
 
 #include "protocol/codes.h"
 #include "serial/pty_port.h"
+#include "util/printable.h"
 
 namespace capture {
 namespace {
@@ -105,6 +106,15 @@ void Turntable::claim_session() {
   }
 }
 
+void Turntable::forget_session() noexcept {
+  try {
+    claim_session();
+    spdlog::info("the angle frame is no longer trusted: board session now {}", session_);
+  } catch (const std::exception& e) {
+    spdlog::warn("marking the angle frame as lost: {}", e.what());
+  }
+}
+
 bool Turntable::session_lost(const std::optional<board::BoardLine>& reply) {
   if (session_ == 0) return false;
   const board::BoardLine answer = reply ? *reply : send("SESSION");
@@ -127,8 +137,9 @@ bool Turntable::open_client() {
   client_.reset();
   serial::ByteStream& stream = link_->open();
   client_ = std::make_unique<board::BoardClient>(stream, client_options);
-  client_->on_damaged_line(
-      [](const std::string& raw) { spdlog::debug("damaged line from the board: {}", raw); });
+  client_->on_damaged_line([](const std::string& raw) {
+    spdlog::debug("damaged line from the board: {}", util::printable(raw));  // any bytes
+  });
   bool booted = false;
   try {
     client_->wait_event("@boot", std::nullopt, options_.boot_timeout_ms);
@@ -222,7 +233,19 @@ board::BoardLine Turntable::command(const std::string& text) {
     } catch (const serial::PortVanished&) {
       if (attempt >= 2) throw;
       reconnect();
+    } catch (const board::BoardError& e) {
+      if (e.code() != static_cast<int>(proto::Error::kAlarmLocked)) throw;
+      throw AlarmLatched(latched_alarm());
     }
+  }
+}
+
+std::string Turntable::latched_alarm() {
+  try {
+    const board::BoardLine status = send("STATUS");
+    return status.has("alarm") ? status.get("alarm") : "";
+  } catch (const std::exception&) {
+    return "";  // the refusal said enough
   }
 }
 
@@ -254,10 +277,8 @@ board::BoardLine Turntable::wait_done(uint16_t seq, std::optional<double> target
       return *event;
     }
     if (event && event->word == "@boot") throw FirmwareReset{};
-    if (event && event->word == "@alarm") {
-      throw board::BoardError(event->has("code") ? static_cast<int>(event->get_int("code")) : -1,
-                              event->raw, "waiting for @done");
-    }
+    if (event && event->word == "@alarm")
+      throw AlarmLatched(event->has("msg") ? event->get("msg") : "");
     if (event) continue;
     if (idle) {  // nothing else queued behind the STATUS reply
       spdlog::warn("no @done N{} from the board (lost on the line?); STATUS: {}", seq, idle->raw);
@@ -363,7 +384,7 @@ std::optional<double> Turntable::next_position(int timeout_ms) {
     if (event->word == "@boot") {
       throw board::ProtocolError("the board restarted during a continuous scan: --resume it");
     }
-    if (event->word == "@alarm") throw board::BoardError(-1, event->raw, "spinning");
+    if (event->word == "@alarm") throw AlarmLatched(event->has("msg") ? event->get("msg") : "");
   }
   return std::nullopt;
 }

@@ -12,15 +12,14 @@
 #include <string>
 
 #include "board/board_client.h"
+#include "capture/board_alarm.h"
 #include "serial/serial_port.h"
+#include "util/stop_signal.h"
 
 namespace capture {
 
 // The user asked to stop (Ctrl-C): raised out of a wait so the scan can stop the motor.
-class Interrupted : public std::runtime_error {
- public:
-  Interrupted() : std::runtime_error("interrupted") {}
-};
+using util::Interrupted;
 
 // Opens the byte stream to the board, again after it vanished.
 class Link {
@@ -56,7 +55,8 @@ class Turntable {
   // The session id the board holds now; 0 when its firmware has none.
   uint16_t session() const { return session_; }
   // Moves to `deg` (absolute, not wrapped) and waits for `@done`; returns the reported angle.
-  // Throws Interrupted, board::BoardError, board::ProtocolError, serial::SerialError.
+  // Throws Interrupted, AlarmLatched, board::BoardError, board::ProtocolError,
+  // serial::SerialError.
   double move_to(double deg);
   // Seeks the home switch and waits for its `@done`.
   void home();
@@ -71,7 +71,11 @@ class Turntable {
   }
   // Decelerates to a stop and switches the outputs off. Never throws (it runs while unwinding).
   void stop() noexcept;
-  // One command with the reconnect policy; returns the `ok` reply.
+  // Gives the board a new session id, so that a resume sees the angles as lost (as after a
+  // restart): an alarm stops the motor at once and steps may have been lost. Never throws.
+  void forget_session() noexcept;
+  // One command with the reconnect policy; returns the `ok` reply. A refusal because an alarm
+  // is latched throws AlarmLatched.
   board::BoardLine command(const std::string& text);
 
   int reconnects() const { return reconnects_; }
@@ -93,6 +97,8 @@ class Turntable {
   void claim_session();
   // True when `reply` (or, without one, the board's SESSION answer) shows another session.
   bool session_lost(const std::optional<board::BoardLine>& reply = std::nullopt);
+  // The `alarm=` of STATUS ("" when it cannot be read).
+  std::string latched_alarm();
   // Asks STATUS until the board is idle (or alarmed), at most move_timeout_ms.
   void wait_idle();
   // One command, a malformed-line refusal retried; no reconnect.

@@ -267,6 +267,7 @@ void write_ply(const PointCloud& cloud, const std::filesystem::path& path) {
     if (cloud.has_colors()) put(cloud.colors[i].data(), 3);
     out.write(row.data(), static_cast<std::streamsize>(row.size()));
   }
+  out.close();  // the last buffer reaches the disk here, and may not fit
   if (!out) throw std::runtime_error("writing " + path.string() + " failed (disk full?)");
 }
 

@@ -3,8 +3,11 @@
 #include <chrono>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
+#include "util/disk_space.h"
+#include "util/printable.h"
 #include "util/process.h"
 
 namespace colmap {
@@ -18,12 +21,21 @@ std::string last_lines(const std::string& text, size_t count) {
   return text.substr(start);
 }
 
+std::optional<std::string> program_problem(const std::string& program) {
+  if (util::find_program(program)) return std::nullopt;
+  if (program.find('/') != std::string::npos) {
+    return "'" + util::printable(program) +
+           "' is not an executable program (give COLMAP's colmap binary)";
+  }
+  return "'" + util::printable(program) +
+         "' not found in PATH: install COLMAP 3.8, Debian package colmap "
+         "(sudo apt-get install colmap, or bash scripts/install-deps.sh)";
+}
+
 ColmapRunner::ColmapRunner(std::filesystem::path log_dir, Progress progress, std::string program)
     : log_dir_(std::move(log_dir)), progress_(std::move(progress)), program_(std::move(program)) {
-  if (!util::find_program(program_)) {
-    throw ColmapError("'" + program_ +
-                      "' not found in PATH: install COLMAP 3.8, Debian package colmap "
-                      "(sudo apt-get install colmap, or bash scripts/install-deps.sh)");
+  if (const std::optional<std::string> problem = program_problem(program_)) {
+    throw ColmapError(*problem);
   }
   std::filesystem::create_directories(log_dir_);
 }
@@ -44,14 +56,23 @@ void ColmapRunner::run(const std::string& stage, const std::string& command,
   for (const std::string& arg : argv) out << arg << ' ';
   out << "\n\n" << (result ? result->output : std::string("(could not start)\n"));
   out.close();
+  const bool log_written = !out.fail();
   timings_.push_back({stage, seconds, log});
 
   if (!result || result->exit_code != 0) {
     std::ostringstream message;
     message << "COLMAP stage '" << stage << "' (colmap " << command << ") failed";
     if (result) message << " with exit status " << result->exit_code;
-    message << "; log " << log.string() << " ends with:\n"
-            << last_lines(result ? result->output : "", 15);
+    // A full disk is the likeliest cause of a stage failing on files it wrote itself, and
+    // COLMAP then says only that it could not read them.
+    if (const std::optional<std::string> full = util::disk_full_note(log_dir_)) {
+      message << ": " << *full;
+    } else if (!log_written) {
+      message << "; its log " << log.string() << " could not be written";
+    } else {
+      message << "; log " << log.string() << " ends with:\n"
+              << util::printable_lines(last_lines(result ? result->output : "", 15));
+    }
     throw ColmapError(message.str());
   }
   if (progress_) {

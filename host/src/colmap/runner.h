@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ class ColmapRunner {
   std::string program_;
   std::vector<StageTiming> timings_;
 };
+
+// Why `program` (a name looked up in PATH, or a path) cannot be run as COLMAP, or nullopt.
+std::optional<std::string> program_problem(const std::string& program);
 
 // The last `count` lines of `text`.
 std::string last_lines(const std::string& text, size_t count);

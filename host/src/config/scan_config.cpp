@@ -2,8 +2,11 @@
 
 #include <toml++/toml.h>
 
-#include <fstream>
+#include "util/printable.h"
+#include "util/text_file.h"
+
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -13,14 +16,22 @@ namespace {
 using Setter = std::function<void(const toml::node&, const std::string& key)>;
 using Section = std::map<std::string, Setter>;
 
+constexpr size_t kMaxConfigBytes = 1u << 20;  // a settings file is a few hundred bytes
+
 [[noreturn]] void fail(const std::string& key, const std::string& why) {
-  throw ConfigError(key + " " + why);
+  throw ConfigError(util::printable(key, 80) + " " + why);  // a quoted TOML key may hold anything
 }
 
+// Every integer key is an int: a value beyond it is refused here, in 64 bits, before it could be
+// cut to a small one (4294967304 images would be 8).
 Setter integer(int* out) {
   return [out](const toml::node& node, const std::string& key) {
     if (!node.is_integer()) fail(key, "must be an integer");
-    *out = static_cast<int>(*node.value<int64_t>());
+    const int64_t value = *node.value_exact<int64_t>();
+    if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+      fail(key, "is out of range (is " + std::to_string(value) + ")");
+    }
+    *out = static_cast<int>(value);
   };
 }
 
@@ -90,6 +101,7 @@ void apply_root(const toml::table& root, ScanConfig* c) {
       {"active_low", boolean(&c->camera.active_low)},
       {"keep_on_card", boolean(&c->camera.keep_on_card)},
       {"timeout_ms", integer(&c->camera.timeout_ms)},
+      {"token", text(&c->camera.token)},
   };
   const std::map<std::string, const Section*> tables = {
       {"motion", &motion}, {"shots", &shots}, {"camera", &camera}};
@@ -122,7 +134,7 @@ void range(double value, double min, double max, const std::string& key) {
 int parse_direction(const std::string& text, const std::string& key) {
   if (text == "ccw") return +1;
   if (text == "cw") return -1;
-  fail(key, "must be \"ccw\" or \"cw\" (is \"" + text + "\")");
+  fail(key, "must be \"ccw\" or \"cw\" (is \"" + util::printable(text, 40) + "\")");
 }
 
 void parse_scan_config(const std::string& text, const std::string& source, ScanConfig* config) {
@@ -131,7 +143,7 @@ void parse_scan_config(const std::string& text, const std::string& source, ScanC
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream message;
-    message << source << ":" << e.source().begin.line << ": " << e.description();
+    message << source << ":" << e.source().begin.line << ": " << util::printable(e.description());
     throw ConfigError(message.str());
   }
   try {
@@ -142,11 +154,13 @@ void parse_scan_config(const std::string& text, const std::string& source, ScanC
 }
 
 void load_scan_config(const std::filesystem::path& path, ScanConfig* config) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string() + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  parse_scan_config(text.str(), path.string(), config);
+  std::string text;
+  try {
+    text = util::read_text(path, kMaxConfigBytes);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  parse_scan_config(text, path.string(), config);
 }
 
 void validate(const ScanConfig& c) {
@@ -154,7 +168,7 @@ void validate(const ScanConfig& c) {
   range(c.baud, 1200, 2000000, "baud");
   range(c.start_deg, -360, 360, "start_deg");
   if (c.mode != "step" && c.mode != "continuous") {
-    fail("mode", "must be \"step\" or \"continuous\" (is \"" + c.mode + "\")");
+    fail("mode", "must be \"step\" or \"continuous\" (is \"" + util::printable(c.mode, 40) + "\")");
   }
   if (c.port.empty()) fail("port", "must name a serial port or be \"auto\"");
   range(c.motion.settle_ms, 0, 60000, "motion.settle_ms");
@@ -170,8 +184,8 @@ void validate(const ScanConfig& c) {
   const std::string& backend = c.camera.backend;
   if (backend != "network" && backend != "opencv" && backend != "gphoto2" && backend != "gpio" &&
       backend != "folder") {
-    fail("camera.backend",
-         "must be network, opencv, gphoto2, gpio or folder (is \"" + backend + "\")");
+    fail("camera.backend", "must be network, opencv, gphoto2, gpio or folder (is \"" +
+                               util::printable(backend, 40) + "\")");
   }
   if (backend == "opencv" && c.camera.source.empty()) {
     fail("camera.source", "is required by the opencv camera (a device, URL or file)");
@@ -180,7 +194,8 @@ void validate(const ScanConfig& c) {
     fail("camera.folder", "is required by the " + backend + " camera");
   }
   if (backend == "network" && c.camera.address.find(':') == std::string::npos) {
-    fail("camera.address", "must be host:port (is \"" + c.camera.address + "\")");
+    fail("camera.address",
+         "must be host:port (is \"" + util::printable(c.camera.address, 80) + "\")");
   }
   range(c.camera.gpio_line, 0, 1023, "camera.gpio_line");
   range(c.camera.pulse_ms, 1, 10000, "camera.pulse_ms");

@@ -9,7 +9,7 @@
 //             max_clipped = 0.25
 //   [camera]  backend = "network"  address = "127.0.0.1:47800"  source = ""  folder = ""
 //             gpio_chip = "gpiochip0"  gpio_line = 17  pulse_ms = 100  active_low = false
-//             keep_on_card = false  timeout_ms = 15000
+//             keep_on_card = false  timeout_ms = 15000  token = ""
 #pragma once
 
 #include <filesystem>
@@ -52,6 +52,7 @@ struct CameraConfig {
   bool active_low = false;
   bool keep_on_card = false;  // gphoto2
   int timeout_ms = 15000;     // one capture
+  std::string token;          // network: the camera's shared secret (also SCANHOST_CAMERA_TOKEN)
 };
 
 struct ScanConfig {
@@ -67,6 +68,9 @@ struct ScanConfig {
   ShotConfig shots;
   CameraConfig camera;
 };
+
+// The environment variable that gives the network camera's token (over the config file's).
+constexpr const char* kCameraTokenVariable = "SCANHOST_CAMERA_TOKEN";
 
 // Reads a TOML file over the defaults in `config`. Throws ConfigError.
 void load_scan_config(const std::filesystem::path& path, ScanConfig* config);

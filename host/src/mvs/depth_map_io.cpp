@@ -24,6 +24,7 @@ void write_colmap_array(const cv::Mat& array, const std::filesystem::path& path)
                 static_cast<std::streamsize>(plane.cols * sizeof(float)));
     }
   }
+  out.close();  // the last buffer reaches the disk here, and may not fit
   if (!out) throw std::runtime_error("writing " + path.string() + " failed (disk full?)");
 }
 

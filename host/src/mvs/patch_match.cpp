@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "mvs/photo_consistency.h"
+#include "util/stop_signal.h"
 
 namespace mvs {
 namespace {
@@ -217,6 +218,7 @@ DepthNormalMap patch_match(const View& ref, const std::vector<const View*>& sour
     const bool coarsest = l == levels - 1;
     const int sweeps = coarsest ? options.iterations : options.fine_iterations;
     for (int it = 0; it < sweeps; ++it, ++sweep_index, step *= 0.5f) {
+      util::throw_if_stopped();  // Ctrl-C within one sweep, not after the whole view
       for (int colour = 0; colour < 2; ++colour) {
         solver.sweep(*level, colour, sweep_index, step, coarsest && it < 2);
       }

@@ -18,6 +18,8 @@
 #include "sfm/reference_poses.h"
 #include "sfm/sparse_reconstruction.h"
 #include "sfm/turntable_calibration.h"
+#include "util/disk_space.h"
+#include "util/stop_signal.h"
 
 namespace pipeline {
 namespace fs = std::filesystem;
@@ -149,6 +151,10 @@ std::optional<TurntableGeometry> turntable_of(const SparseStage& stage,
   t.camera_height_mm = value("camera_height_mm", &profile::MachineProfile::camera_height_mm);
   t.platter_diameter_mm =
       value("platter_diameter_mm", &profile::MachineProfile::platter_diameter_mm);
+  t.max_object_diameter_mm =
+      value("max_object_diameter_mm", &profile::MachineProfile::max_object_diameter_mm);
+  t.max_object_height_mm =
+      value("max_object_height_mm", &profile::MachineProfile::max_object_height_mm);
   return t;
 }
 
@@ -199,6 +205,7 @@ fs::path default_profile() {
 }
 
 int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err) {
+  const util::StopSignals signals;
   try {
     const SparseStage stage = run_sparse_stage(command, out);
     const fs::path metrics_path = stage.workspace / "metrics.json";
@@ -226,13 +233,22 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
           static_cast<double>(freed) / 1e6);
     }
     return 0;
+  } catch (const util::Interrupted&) {
+    err << "scanhost reconstruct: interrupted; the scan folder " << command.input.string()
+        << " is as it was: run the same command again to start over\n";
+    return 130;
   } catch (const std::exception& e) {
     err << "scanhost reconstruct: " << e.what() << '\n';
+    const std::string what = e.what();
+    const std::optional<std::string> full =
+        util::disk_full_note(command.out ? *command.out : command.input);
+    if (full && what.find(" is full (") == std::string::npos) err << "  " << *full << '\n';
     return 1;
   }
 }
 
 int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostream& err) {
+  const util::StopSignals signals;
   try {
     if (!command.calibration && !fs::is_regular_file(command.profile)) {
       throw std::runtime_error("machine profile " + command.profile.string() +
@@ -258,6 +274,9 @@ int run_calibrate(const CalibrateCommand& command, std::ostream& out, std::ostre
     sfm::save_calibration(cal, path);
     print_calibration(cal, path, out);
     return 0;
+  } catch (const util::Interrupted&) {
+    err << "scanhost calibrate: interrupted; nothing was saved\n";
+    return 130;
   } catch (const std::exception& e) {
     err << "scanhost calibrate: " << e.what() << '\n';
     return 1;

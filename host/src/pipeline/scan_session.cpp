@@ -5,8 +5,6 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <ctime>
 
 #include "capture/camera_factory.h"
@@ -16,36 +14,11 @@
 #include "pipeline/reconstruction.h"
 #include "scanfolder/scan_writer.h"
 #include "sim/simulated_scanner.h"
+#include "util/stop_signal.h"
 
 namespace pipeline {
 namespace {
 namespace fs = std::filesystem;
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) {
-  g_stop = true;
-}
-
-// SIGINT and SIGTERM set g_stop while a scan runs; the previous handlers come back after it.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop = false;
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 nlohmann::json profile_json(const profile::MachineProfile& p, const fs::path& path) {
   return {{"file", path.string()},
@@ -113,12 +86,11 @@ void print_summary(const capture::ScanSummary& s, const scanfolder::ScanFolder& 
 
 int run_scan(const ScanJob& job, ScanParts parts, std::ostream& out, std::ostream& err) {
   const config::ScanConfig& c = job.config;
-  StopSignals signals;
+  const util::StopSignals signals;
   console_log();
   const ConsoleLogAfter restore_log;
-  const std::function<bool()> stop = parts.stop_requested
-                                         ? parts.stop_requested
-                                         : std::function<bool()>([] { return g_stop.load(); });
+  const std::function<bool()> stop =
+      parts.stop_requested ? parts.stop_requested : std::function<bool()>(util::stop_requested);
   std::optional<scanfolder::ScanFolder> folder;
   std::unique_ptr<sim::SimulatedScanner>
       simulator;  // outlives the turntable and camera that use it
@@ -220,6 +192,28 @@ int run_scan(const ScanJob& job, ScanParts parts, std::ostream& out, std::ostrea
   } catch (const config::ConfigError& e) {
     err << "scanhost scan: " << e.what() << "\n";
     return 2;
+  } catch (const capture::AlarmLatched& e) {
+    err << "scanhost scan: " << e.what() << "\n";
+    if (folder) spdlog::error("{}", e.what());
+    err << "  1. scanhost board clear\n";
+    if (folder && folder->manifest().homed) {
+      err << "  2. scanhost scan --resume " << folder->dir().string()
+          << "   (it homes again: steps may have been lost; the folder keeps its "
+          << folder->next_index() << " whole shots)\n";
+    } else if (folder) {
+      err << "  2. a new scan, with --home: this one did not start at the home switch, and "
+             "after an alarm the platter's angle is not known (its "
+          << folder->next_index() << " shots stay in " << folder->dir().string() << ")\n";
+    }
+    return 1;
+  } catch (const util::Interrupted&) {
+    err << "scanhost scan: interrupted";
+    if (folder) {
+      err << "; the folder keeps its " << folder->next_index()
+          << " whole shots; continue with: scanhost scan --resume " << folder->dir().string();
+    }
+    err << "\n";
+    return 130;
   } catch (const std::exception& e) {
     err << "scanhost scan: " << e.what() << "\n";
     if (folder) {

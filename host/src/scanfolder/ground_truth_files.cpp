@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "scanfolder/scan_writer.h"
+#include "util/json_input.h"
 #include "util/text_file.h"
 
 namespace scanfolder {
@@ -27,7 +28,12 @@ void write_capture_truth(const fs::path& dir, const std::string& stem, const jso
 }
 
 json read_capture_truth(const fs::path& path) {
-  const json j = json::parse(util::read_text(path), nullptr, false);
+  json j;
+  try {
+    j = util::parse_json(util::read_text(path), util::kMaxTextBytes);
+  } catch (const util::JsonInputError&) {
+    // answered below as not a record
+  }
   if (!j.is_object() || j.value("format", 0) != kGroundTruthFormat) {
     throw std::runtime_error(path.string() + ": not a ground-truth record (format " +
                              std::to_string(kGroundTruthFormat) + ")");

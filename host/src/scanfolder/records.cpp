@@ -2,11 +2,15 @@
 
 #include <stdexcept>
 
+#include "util/json_input.h"
+#include "util/printable.h"
 #include "util/text_file.h"
 
 namespace scanfolder {
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+constexpr int64_t kMaxImages = 100000;  // far beyond any scan (scan --images stops at 3600)
 
 double ScanManifest::commanded_deg(int index) const {
   return start_deg + direction * 360.0 * index / images;
@@ -29,18 +33,18 @@ json manifest_to_json(const ScanManifest& m) {
 
 ScanManifest manifest_from_json(const json& j) {
   if (!j.is_object()) throw std::runtime_error("not a JSON object");
-  const int format = j.at("format").get<int>();
+  const int format = static_cast<int>(util::json_integer(j, "format", 0, 1000));
   if (format != 1 && format != kScanFormat) {
     throw std::runtime_error("unsupported format " + std::to_string(format) + " (expected 1 or " +
                              std::to_string(kScanFormat) + ")");
   }
   ScanManifest m;
-  m.images = j.at("images").get<int>();
-  if (m.images < 1) throw std::runtime_error("\"images\" must be at least 1");
-  m.start_deg = j.value("start_deg", 0.0);
+  m.images = static_cast<int>(util::json_integer(j, "images", 1, kMaxImages));
+  m.start_deg = util::json_number(j, "start_deg", 0.0);
   const std::string direction = j.value("direction", std::string("ccw"));
   if (direction != "ccw" && direction != "cw") {
-    throw std::runtime_error("\"direction\" must be \"ccw\" or \"cw\", not \"" + direction + "\"");
+    throw std::runtime_error("\"direction\" must be \"ccw\" or \"cw\", not \"" +
+                             util::printable(direction, 40) + "\"");
   }
   m.direction = direction == "cw" ? -1 : +1;
   m.mode = j.value("mode", std::string("step"));
@@ -60,7 +64,7 @@ ScanManifest read_manifest(const fs::path& dir) {
     throw std::runtime_error(dir.string() + " is not a scan folder (no scan.json)");
   }
   try {
-    return manifest_from_json(json::parse(util::read_text(path)));
+    return manifest_from_json(util::parse_json(util::read_text(path), util::kMaxTextBytes));
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": " + e.what());
   }
@@ -85,26 +89,27 @@ json record_to_json(const ShotRecord& r) {
 ShotRecord record_from_json(const json& j) {
   if (!j.is_object()) throw std::runtime_error("not a JSON object");
   ShotRecord r;
-  r.index = j.at("index").get<int>();
+  r.index = static_cast<int>(util::json_integer(j, "index", 0, kMaxImages - 1));
   r.file = j.at("file").get<std::string>();
   const fs::path file(r.file);
   if (r.file.empty() || file.is_absolute() ||
       file.lexically_normal().string().rfind("..", 0) == 0) {
-    throw std::runtime_error("\"file\" must be a path inside the scan folder: " + r.file);
+    throw std::runtime_error("\"file\" must be a path inside the scan folder: " +
+                             util::printable(r.file, 200));
   }
-  r.commanded_deg = j.at("commanded_deg").get<double>();
+  r.commanded_deg = util::json_number(j, "commanded_deg");
   if (j.contains("reported_deg") && !j["reported_deg"].is_null()) {
-    r.reported_deg = j["reported_deg"].get<double>();
+    r.reported_deg = util::json_number(j, "reported_deg");
   }
   r.triggered_at = j.value("triggered_at", std::string());
   r.received_at = j.value("received_at", std::string());
-  r.sharpness = j.value("sharpness", 0.0);
-  r.mean_level = j.value("mean_level", 0.0);
-  r.attempts = j.value("attempts", 1);
+  r.sharpness = util::json_number(j, "sharpness", 0.0);
+  r.mean_level = util::json_number(j, "mean_level", 0.0);
+  r.attempts = static_cast<int>(util::json_integer(j, "attempts", 1, 1000, 1));
   r.rejected = j.value("rejected", std::vector<std::string>());
   r.camera = j.value("camera", std::string());
   r.sha256 = j.value("sha256", std::string());
-  r.board_session = j.value("board_session", 0);
+  r.board_session = static_cast<int>(util::json_integer(j, "board_session", 0, 65535, 0));
   return r;
 }
 

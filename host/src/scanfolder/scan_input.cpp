@@ -1,7 +1,10 @@
 #include "scanfolder/scan_input.h"
 
+#include "scanfolder/image_file.h"
 #include "scanfolder/records.h"
 #include "scanfolder/scan_writer.h"
+#include "util/json_input.h"
+#include "util/printable.h"
 #include "util/text_file.h"
 
 #include <algorithm>
@@ -21,26 +24,13 @@ namespace {
 using util::read_text;
 
 // The image a journal record names, checked: inside the folder once links are resolved, a
-// regular file, the bytes the journal's checksum was taken of.
+// regular file, a whole JPEG, the bytes the journal's checksum was taken of.
 Shot shot_from_record(const ShotRecord& record, const fs::path& root) {
-  const fs::path path = root / record.file;
-  if (!fs::exists(path)) throw std::runtime_error("image " + path.string() + " is missing");
-  const fs::path real = fs::canonical(path), real_root = fs::canonical(root);
-  const auto [end, unused] =
-      std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
-  if (end != real_root.end()) {
-    throw std::runtime_error("image " + path.string() + " leads outside the scan folder (to " +
-                             real.string() + ")");
-  }
-  if (!fs::is_regular_file(real)) {
-    throw std::runtime_error("image " + path.string() + " is not a regular file");
-  }
-  if (!record.sha256.empty()) {
-    const std::string bytes = read_text(real);
-    if (sha256_hex(bytes.data(), bytes.size()) != record.sha256) {
-      throw std::runtime_error("image " + path.string() +
-                               " does not match its checksum in the journal: it was changed");
-    }
+  const fs::path real = checked_image_path(root, record.file);
+  const std::string bytes = read_image(real);
+  if (!record.sha256.empty() && sha256_hex(bytes.data(), bytes.size()) != record.sha256) {
+    throw std::runtime_error("image " + util::printable((root / record.file).string()) +
+                             " does not match its checksum in the journal: it was changed");
   }
   Shot shot;
   shot.index = record.index;
@@ -75,15 +65,16 @@ void to_json(json& j, const CameraIntrinsics& camera) {
 void from_json(const json& j, CameraIntrinsics& camera) {
   camera.model = j.value("model", std::string("PINHOLE"));
   if (camera.model != "PINHOLE" && camera.model != "SIMPLE_RADIAL") {
-    throw std::runtime_error("camera model must be PINHOLE or SIMPLE_RADIAL, not " + camera.model);
+    throw std::runtime_error("camera model must be PINHOLE or SIMPLE_RADIAL, not " +
+                             util::printable(camera.model, 40));
   }
-  camera.width = j.at("width").get<int>();
-  camera.height = j.at("height").get<int>();
-  camera.fx = j.at("fx").get<double>();
-  camera.fy = j.value("fy", camera.fx);
-  camera.cx = j.value("cx", camera.width / 2.0);
-  camera.cy = j.value("cy", camera.height / 2.0);
-  camera.k1 = j.value("k1", 0.0);
+  camera.width = static_cast<int>(util::json_integer(j, "width", 1, 1 << 16));
+  camera.height = static_cast<int>(util::json_integer(j, "height", 1, 1 << 16));
+  camera.fx = util::json_number(j, "fx");
+  camera.fy = util::json_number(j, "fy", camera.fx);
+  camera.cx = util::json_number(j, "cx", camera.width / 2.0);
+  camera.cy = util::json_number(j, "cy", camera.height / 2.0);
+  camera.k1 = util::json_number(j, "k1", 0.0);
   if (camera.width <= 0 || camera.height <= 0 || camera.fx <= 0 || camera.fy <= 0) {
     throw std::runtime_error("camera width, height, fx and fy must be positive");
   }
@@ -111,13 +102,14 @@ ScanInput read_scan_folder(const fs::path& dir) {
   for (int number = 1; std::getline(lines, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      const ShotRecord record = record_from_json(json::parse(line));
+      const ShotRecord record = record_from_json(util::parse_json(line, util::kMaxTextBytes));
       if (record.index != static_cast<int>(input.shots.size())) {
         throw std::runtime_error("index " + std::to_string(record.index) + ", expected " +
                                  std::to_string(input.shots.size()));
       }
       if (!files.insert(fs::path(record.file).lexically_normal().string()).second) {
-        throw std::runtime_error("image " + record.file + " is named by an earlier record too");
+        throw std::runtime_error("image " + util::printable(record.file) +
+                                 " is named by an earlier record too");
       }
       input.shots.push_back(shot_from_record(record, dir));
     } catch (const std::exception& e) {
@@ -150,6 +142,7 @@ ScanInput read_image_folder(const fs::path& dir) {
   std::sort(names.begin(), names.end());
   if (names.empty()) throw std::runtime_error(dir.string() + ": no images (jpg, png, tif)");
   for (size_t i = 0; i < names.size(); ++i) {
+    read_image(checked_image_path(dir, names[i]));  // a link out, or a JPEG cut short
     Shot shot;
     shot.index = static_cast<int>(i);
     shot.name = names[i];

@@ -1,5 +1,8 @@
 #include "scanfolder/scan_writer.h"
 
+#include "scanfolder/image_file.h"
+#include "util/json_input.h"
+#include "util/printable.h"
 #include "util/text_file.h"
 
 #include <fcntl.h>
@@ -76,7 +79,7 @@ void write_synced(const fs::path& path, const std::string& bytes) {
 bool finish_commit(const fs::path& dir, const ShotRecord& record) {
   const fs::path temporary = dir / (record.file + ".tmp");
   if (!fs::is_regular_file(temporary)) return false;
-  const std::string image = util::read_text(temporary);
+  const std::string image = util::read_text(temporary, util::kMaxImageBytes);
   if (sha256_hex(image.data(), image.size()) != record.sha256) return false;
   if (::rename(temporary.c_str(), (dir / record.file).c_str()) != 0) {
     system_error("cannot rename onto", dir / record.file);
@@ -131,11 +134,15 @@ std::string ScanFolder::file_for(int index, const std::string& extension) {
 }
 
 ScanFolder ScanFolder::create(const fs::path& dir, const ScanManifest& manifest) {
-  if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir))) {
-    throw std::runtime_error(dir.string() +
-                             " already exists and is not empty: give another --out, "
-                             "or continue it with --resume " +
-                             dir.string());
+  if (fs::exists(dir) && !fs::is_directory(dir)) {
+    throw std::runtime_error(dir.string() + " is a file, not a folder: give another --out");
+  }
+  if (fs::exists(dir) && !fs::is_empty(dir)) {
+    // Only a scan folder can be resumed; anything else is not ours to touch.
+    const bool scan = fs::is_regular_file(dir / "scan.json");
+    throw std::runtime_error(
+        dir.string() + " already exists and is not empty: give another --out" +
+        (scan ? ", or continue this scan with --resume " + dir.string() : std::string()));
   }
   if (manifest.images < 1) throw std::runtime_error("a scan needs at least one image");
   fs::create_directories(dir / "images");
@@ -160,11 +167,19 @@ ScanFolder ScanFolder::open_for_resume(const fs::path& dir) {
     const std::string line = text.substr(start, end == std::string::npos ? end : end - start);
     const std::string where =
         journal.string() + " line " + std::to_string(folder.shots_.size() + 1);
+    // Only the last line can be torn (a write cut short): it does not parse. A line that
+    // parses but breaks a rule is no accident, wherever it is.
+    nlohmann::json parsed;
+    try {
+      parsed = util::parse_json(line, util::kMaxTextBytes);
+    } catch (const util::JsonInputError& e) {
+      if (end == std::string::npos || text.find('\n', end + 1) == std::string::npos) break;  // torn
+      throw std::runtime_error(where + ": " + e.what());
+    }
     ShotRecord record;
     try {
-      record = record_from_json(json::parse(line));
+      record = record_from_json(parsed);
     } catch (const std::exception& e) {
-      if (end == std::string::npos || text.find('\n', end + 1) == std::string::npos) break;  // torn
       throw std::runtime_error(where + ": " + e.what());
     }
     if (end == std::string::npos) break;  // complete JSON but no line end: rewrite it
@@ -176,9 +191,25 @@ ScanFolder ScanFolder::open_for_resume(const fs::path& dir) {
       throw std::runtime_error(where + ": no sha256: only a folder written by `scanhost scan` " +
                                "can be resumed");
     }
+    // scanhost names shot N images/NNNN.ext: anything else (`..`, an absolute path, another
+    // shot's file) is not a journal it wrote.
+    const fs::path named(record.file);
+    if (record.file != file_for(record.index, named.extension().string()) ||
+        named.extension().string().size() > 8) {
+      throw std::runtime_error(where + ": file \"" + util::printable(record.file, 80) +
+                               "\" is not " + file_for(record.index, ".jpg") +
+                               " (or another extension): not a journal scanhost wrote");
+    }
+    if (folder.next_index() >= folder.manifest_.images) {
+      throw std::runtime_error(where + ": more records than the " +
+                               std::to_string(folder.manifest_.images) +
+                               " images scan.json declares");
+    }
     const bool last = end + 1 == text.size();
-    if (last && !fs::exists(dir / record.file) && !finish_commit(dir, record)) break;
-    const std::string image = read_text(dir / record.file);
+    if (last && !fs::exists(fs::symlink_status(dir / record.file)) && !finish_commit(dir, record)) {
+      break;
+    }
+    const std::string image = read_image(checked_image_path(dir, record.file));
     if (sha256_hex(image.data(), image.size()) != record.sha256) {
       throw std::runtime_error((dir / record.file).string() +
                                " does not match its checksum in the journal: it was changed");

@@ -57,7 +57,19 @@ bool is_likely_board(const PortInfo& port) {
 
 SerialPort::SerialPort(const std::string& name, int baud) : name_(name) {
   sp_return rc = sp_get_port_by_name(name.c_str(), &port_);
-  if (rc != SP_OK) fail("cannot find", rc);
+  if (rc != SP_OK) {
+    // libserialport says only "error -1" (a bad argument) for a path that is no serial port.
+    struct stat st {};
+    if (stat(name.c_str(), &st) != 0) {
+      throw SerialError("serial port " + name +
+                        " does not exist (scanhost ports lists the boards)");
+    }
+    if (!S_ISCHR(st.st_mode)) throw SerialError(name + " is not a serial port (not a device)");
+    if (rc == SP_ERR_ARG) {
+      throw SerialError(name + " is not a serial port (a device, but not one libserialport knows)");
+    }
+    fail("cannot find", rc);
+  }
   rc = sp_open(port_, SP_MODE_READ_WRITE);
   if (rc != SP_OK) {
     sp_free_port(port_);

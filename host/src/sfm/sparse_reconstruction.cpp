@@ -10,6 +10,7 @@
 
 #include "colmap/database.h"
 #include "sfm/pairs.h"
+#include "util/disk_space.h"
 
 namespace sfm {
 using colmap::Camera;
@@ -103,6 +104,10 @@ DatabaseIds database_ids(const fs::path& database, const scanfolder::ScanInput& 
     ids.camera_id = found->second.camera_id;
   }
   if (!unread.empty()) {
+    // The images were checked before COLMAP ran: a full disk is the likelier cause then.
+    if (const std::optional<std::string> full = util::disk_full_note(database.parent_path())) {
+      throw std::runtime_error("COLMAP stored no features for " + unread + ": " + *full);
+    }
     throw std::runtime_error("COLMAP could not read these images (corrupt or unsupported?): " +
                              unread);
   }

@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "geometry/ring_fit.h"
+#include "util/json_input.h"
+#include "util/text_file.h"
 
 namespace sfm {
 using colmap::Camera;
@@ -220,12 +222,9 @@ void save_calibration(const TurntableCalibration& cal, const std::filesystem::pa
 }
 
 TurntableCalibration load_calibration(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  const std::string text = util::read_text(path);
   try {
-    std::ostringstream text;
-    text << in.rdbuf();
-    const json doc = json::parse(text.str());
+    const json doc = util::parse_json(text, util::kMaxTextBytes);
     if (doc.at("format").get<int>() != 1) throw std::runtime_error("unsupported format");
     TurntableCalibration cal;
     cal.source = doc.value("source", "");

@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <mutex>
 #include <random>
+#include <system_error>
 #include <thread>
 
 #include "camera/network_socket.h"
+#include "util/json_input.h"
 
 namespace sim {
 namespace pc = proto::camera;
@@ -67,6 +69,7 @@ struct CameraServer::State {
   }
 
   void accept_loop();
+  void turn_away(Socket connection, const std::string& why);
   void serve(Socket connection);
   Reply answer(const std::string& line);
   Reply answer_capture(const json& request);
@@ -81,7 +84,16 @@ void CameraServer::State::accept_loop() {
       return;  // stopped
     }
     Socket connection(::accept4(listener.fd(), nullptr, nullptr, SOCK_CLOEXEC));
-    if (!connection.valid()) continue;
+    if (!connection.valid()) {
+      // Out of descriptors or memory: the pending connection stays queued, so wait a little
+      // instead of spinning on a listener that stays readable.
+      try {
+        if (camera::net::Reader(stop_pipe[0]).wait_readable(100)) return;
+      } catch (const NetError&) {
+        return;
+      }
+      continue;
+    }
     count(&CameraServerCounts::connections);
     if (draw() < options.faults.refuse_rate) {
       count(&CameraServerCounts::refused);
@@ -97,12 +109,33 @@ void CameraServer::State::accept_loop() {
                                    return true;
                                  }),
                   workers.end());
+    if (workers.size() >= options.max_connections) {
+      turn_away(std::move(connection), "too many connections");
+      continue;
+    }
     auto done = std::make_shared<std::atomic<bool>>(false);
-    workers.push_back({std::thread([this, done, c = std::move(connection)]() mutable {
-                         serve(std::move(c));
-                         *done = true;
-                       }),
-                       done});
+    // Shared, so that the connection outlives a thread that could not be started.
+    auto shared = std::make_shared<Socket>(std::move(connection));
+    try {
+      workers.push_back({std::thread([this, done, shared] {
+                           serve(std::move(*shared));
+                           *done = true;
+                         }),
+                         done});
+    } catch (const std::system_error&) {
+      // No thread to be had: this client is told so; the server goes on.
+      turn_away(std::move(*shared), "the camera cannot take another connection now");
+    }
+  }
+}
+
+void CameraServer::State::turn_away(Socket connection, const std::string& why) {
+  count(&CameraServerCounts::rejected);
+  const std::string text = error_reply(pc::kErrBusy, why).dump() + "\n";
+  try {
+    camera::net::write_all(connection.fd(), text.data(), text.size(), 100);
+  } catch (const NetError&) {
+    // The client is gone already.
   }
 }
 
@@ -147,9 +180,14 @@ void CameraServer::State::serve(Socket connection) {
 }
 
 Reply CameraServer::State::answer(const std::string& line) {
-  const json request = json::parse(line, nullptr, false);
+  json request;
+  try {
+    request = util::parse_json(line, pc::kMaxRequestBytes);
+  } catch (const util::JsonInputError&) {
+    // answered below as a bad request
+  }
   Reply reply;
-  if (request.is_discarded() || !request.is_object()) {
+  if (!request.is_object()) {
     reply.header = error_reply(pc::kErrBadRequest, "the request is not a JSON object");
     return reply;
   }
@@ -254,6 +292,14 @@ CameraServer::CameraServer(const CameraServerOptions& options, CaptureFn capture
   }
   if (f.timeout_rate + f.corrupt_rate > 1) {
     throw std::runtime_error("camera timeout and corrupt-JPEG rates add up to more than 1");
+  }
+  if (!options.token.empty() && options.token.size() > 256) {
+    throw std::runtime_error("camera server: the token is longer than 256 bytes");
+  }
+  if (options.token.empty() && !options.allow_open_network &&
+      !camera::net::is_loopback_address(options.bind_address)) {
+    throw std::runtime_error("camera server: binding to " + options.bind_address +
+                             " without a token would let anyone on that network take pictures");
   }
   state_->options = options;
   state_->capture = std::move(capture);

@@ -36,11 +36,15 @@ struct CameraServerOptions {
   std::string bind_address = proto::camera::kDefaultBind;  // loopback unless told otherwise
   uint16_t port = proto::camera::kDefaultPort;             // 0: any free port (see port())
   std::string token;                                       // empty: no token required
-  std::string name = "scanhost virtual camera";            // the `info` reply's name
-  int width = 1280, height = 960;                          // the `info` reply's image size
+  // A bind beyond loopback without a token lets anyone on that network trigger the camera:
+  // refused unless this is set.
+  bool allow_open_network = false;
+  std::string name = "scanhost virtual camera";  // the `info` reply's name
+  int width = 1280, height = 960;                // the `info` reply's image size
   size_t max_image_bytes = proto::camera::kDefaultMaxImageBytes;
   uint32_t request_timeout_ms = proto::camera::kRequestTimeoutMs;
   uint32_t idle_timeout_ms = proto::camera::kIdleTimeoutMs;
+  size_t max_connections = 16;  // more at once are answered `busy` and closed
   CameraFaults faults;
 };
 

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "sim/scene_ply.h"
+#include "util/json_input.h"
+#include "util/text_file.h"
 
 namespace sim {
 
@@ -109,7 +111,12 @@ void store_ground_truth(const std::filesystem::path& dir, const std::string& ste
   if (record == metadata.end() || mask == metadata.end()) {
     throw std::runtime_error("capture " + stem + ": the camera sent no ground truth");
   }
-  const nlohmann::json j = nlohmann::json::parse(record->second, nullptr, false);
+  nlohmann::json j;
+  try {
+    j = util::parse_json(record->second, util::kMaxTextBytes);
+  } catch (const util::JsonInputError&) {
+    // answered below as unreadable
+  }
   if (!j.is_object() || j.value("format", 0) != scanfolder::kGroundTruthFormat) {
     throw std::runtime_error("capture " + stem + ": unreadable ground truth record");
   }

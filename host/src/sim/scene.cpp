@@ -67,9 +67,16 @@ Mesh placed(Mesh mesh, const PlacedObject& where) {
   const Eigen::Matrix3f r =
       Eigen::AngleAxisf(where.yaw_deg * 3.14159265f / 180, Eigen::Vector3f::UnitZ()).matrix();
   const Eigen::Vector3f t(where.offset_mm.x(), where.offset_mm.y(), 0);
-  for (auto& p : mesh.positions) p = r * p + t;
+  for (auto& p : mesh.positions) p = r * (where.scale * p) + t;
   for (auto& n : mesh.normals) n = r * n;
   return mesh;
+}
+
+void tilt(Mesh& mesh, float deg) {
+  const Eigen::Matrix3f r =
+      Eigen::AngleAxisf(deg * 3.14159265f / 180, Eigen::Vector3f::UnitX()).matrix();
+  for (auto& p : mesh.positions) p = r * p;
+  for (auto& n : mesh.normals) n = r * n;
 }
 
 }  // namespace
@@ -77,11 +84,13 @@ Mesh placed(Mesh mesh, const PlacedObject& where) {
 Scene build_scene(const SceneOptions& o) {
   Scene scene;
   enum : int { kPlatterTex, kWallTex, kTableTex, kBaseTex, kMatteTex };
-  scene.textures = {make_texture(TextureStyle::kRubberMat, o.texture_seed),
-                    make_texture(TextureStyle::kPosters, o.texture_seed),
-                    make_texture(TextureStyle::kWood, o.texture_seed),
-                    make_texture(TextureStyle::kRubberMat, o.texture_seed + 7),
-                    make_texture(TextureStyle::kMatte, o.texture_seed)};
+  scene.textures = {
+      make_texture(o.printed_platter ? TextureStyle::kPosters : TextureStyle::kRubberMat,
+                   o.texture_seed + (o.printed_platter ? 13 : 0)),
+      make_texture(TextureStyle::kPosters, o.texture_seed),
+      make_texture(TextureStyle::kWood, o.texture_seed),
+      make_texture(TextureStyle::kRubberMat, o.texture_seed + 7),
+      make_texture(TextureStyle::kMatte, o.texture_seed)};
 
   const float radius = o.platter_diameter_mm / 2;
   Mesh platter = make_platter(radius, o.platter_thickness_mm);
@@ -116,6 +125,10 @@ Scene build_scene(const SceneOptions& o) {
           make_texture(TextureStyle::kSpeckled, o.texture_seed + 101 * static_cast<uint32_t>(i)));
     }
     scene.turning.push_back(std::move(mesh));
+  }
+
+  if (o.platter_tilt_deg != 0) {
+    for (Mesh& mesh : scene.turning) tilt(mesh, o.platter_tilt_deg);
   }
 
   // The static surroundings: they stay put while the platter turns.

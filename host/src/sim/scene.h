@@ -71,6 +71,7 @@ struct PlacedObject {
   ObjectKind kind = ObjectKind::kBunny;
   Eigen::Vector2f offset_mm = Eigen::Vector2f::Zero();  // position on the platter
   float yaw_deg = 0;                                    // turn about the platter's axis
+  float scale = 1;                                      // of its built-in size
 };
 
 struct SceneOptions {
@@ -79,6 +80,10 @@ struct SceneOptions {
   float bunny_height_mm = 120;
   float platter_diameter_mm = 260;  // machine profile [platter] diameter_mm
   float platter_thickness_mm = 12;
+  // The platter mounted crooked: its top leans this far off the rotation axis (about its x
+  // axis), so it and everything on it wobble as it turns.
+  float platter_tilt_deg = 0;
+  bool printed_platter = false;  // a printed, high-contrast pattern instead of the rubber mat
   float base_height_mm = 30;     // fixed pedestal between the table and the platter
   float wall_distance_mm = 420;  // backdrop behind the axis, opposite the camera
   uint32_t texture_seed = 1;

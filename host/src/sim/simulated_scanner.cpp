@@ -66,10 +66,10 @@ std::string SimulatedScanner::port() const {
   return simulator_->link();
 }
 
-std::unique_ptr<camera::Camera> SimulatedScanner::camera(int reply_timeout_ms) {
+std::unique_ptr<camera::Camera> SimulatedScanner::camera(int capture_timeout_ms) {
   camera::NetworkCameraOptions options;
   options.port = simulator_->camera_port();
-  options.reply_timeout_ms = static_cast<uint32_t>(reply_timeout_ms);
+  options.capture_timeout_ms = static_cast<uint32_t>(capture_timeout_ms);
   return std::make_unique<RecordingCamera>(std::make_unique<camera::NetworkCamera>(options),
                                            last_metadata_);
 }

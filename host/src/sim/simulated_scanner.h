@@ -24,9 +24,9 @@ class SimulatedScanner {
 
   // The pty to open as the board's serial port.
   std::string port() const;
-  // A network camera client of the virtual camera, waiting up to reply_timeout_ms for each
+  // A network camera client of the virtual camera, allowing capture_timeout_ms for each
   // capture; it keeps the metadata of its last frame.
-  std::unique_ptr<camera::Camera> camera(int reply_timeout_ms);
+  std::unique_ptr<camera::Camera> camera(int capture_timeout_ms);
   // groundtruth/object.ply: the object's mesh in the platter frame.
   void write_object_mesh(const std::filesystem::path& groundtruth_dir) const;
   // groundtruth/cameras/<stem>.json and masks/<stem>.png of the camera's last frame.

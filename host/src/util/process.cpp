@@ -1,6 +1,8 @@
 #include "util/process.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -10,6 +12,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <sstream>
+
+#include "util/stop_signal.h"
 
 extern char** environ;
 
@@ -33,6 +37,24 @@ std::optional<std::string> find_program(const std::string& name) {
   }
   return std::nullopt;
 }
+
+namespace {
+
+// Asks the child to end, and makes it after a grace period; the caller reaps it.
+void end_child(pid_t pid) {
+  kill(pid, SIGTERM);
+  for (int waited_ms = 0; waited_ms < 5000; waited_ms += 50) {
+    siginfo_t info{};
+    if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+        info.si_pid == pid) {
+      return;
+    }
+    usleep(50 * 1000);
+  }
+  kill(pid, SIGKILL);
+}
+
+}  // namespace
 
 std::optional<ProcessResult> run_process(const std::vector<std::string>& argv) {
   if (argv.empty() || !find_program(argv[0])) return std::nullopt;
@@ -61,15 +83,30 @@ std::optional<ProcessResult> run_process(const std::vector<std::string>& argv) {
 
   ProcessResult result;
   std::array<char, 4096> chunk;
-  ssize_t n;
-  while ((n = read(pipe_fds[0], chunk.data(), chunk.size())) > 0 || (n < 0 && errno == EINTR)) {
-    if (n > 0) result.output.append(chunk.data(), static_cast<size_t>(n));
+  bool stopped = false;
+  for (;;) {
+    pollfd fds[2] = {{pipe_fds[0], POLLIN, 0}, {stop_fd(), POLLIN, 0}};
+    if (poll(fds, stopped ? 1 : 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    if (!stopped && fds[1].revents != 0) {
+      stopped = true;
+      end_child(pid);
+      break;
+    }
+    const ssize_t n = read(pipe_fds[0], chunk.data(), chunk.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    result.output.append(chunk.data(), static_cast<size_t>(n));
   }
   close(pipe_fds[0]);
 
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  // Ctrl-C at a terminal reaches the child too: it ends first, and the stop is ours to report.
+  if (stopped || stop_requested()) throw Interrupted();
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
 }

@@ -13,6 +13,8 @@ struct ProcessResult {
 };
 
 // Runs argv[0] (looked up in PATH) and waits for it. Returns nullopt when it cannot start.
+// A stop request (util/stop_signal.h) ends the program (SIGTERM, then SIGKILL after 5 s) and
+// throws util::Interrupted.
 std::optional<ProcessResult> run_process(const std::vector<std::string>& argv);
 
 // Full path of an executable found in PATH, or nullopt.

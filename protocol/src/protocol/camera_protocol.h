@@ -19,7 +19,7 @@ constexpr size_t kImageBytesCeiling = 64u << 20;     // no image may ever be lar
 constexpr size_t kDefaultMaxImageBytes = 32u << 20;  // what either end accepts by default
 
 constexpr uint32_t kConnectTimeoutMs = 3000;   // client: TCP connect
-constexpr uint32_t kReplyTimeoutMs = 15000;    // client: request sent to reply header received
+constexpr uint32_t kCaptureTimeoutMs = 15000;  // client: one request, connect to last image byte
 constexpr uint32_t kTransferTimeoutMs = 5000;  // client: longest pause inside the image bytes
 constexpr uint32_t kRequestTimeoutMs = 5000;   // server: first to last byte of a request line
 constexpr uint32_t kIdleTimeoutMs = 60000;     // server: a connection with no request is closed
