@@ -61,6 +61,12 @@ cli_test(board_cli_bad_action 2 "usage: scanhost board" board fly)
 cli_test(sim_cli_open_bind 2 "without a token would let anyone on that network" sim --camera-bind 0.0.0.0 --duration 1)
 # 0: help and version.
 cli_test(cli_help 0 "Usage:" scan --help)
+# A token from the environment lets the simulator's camera listen beyond loopback.
+add_test(NAME sim_cli_open_bind_with_a_token
+  COMMAND ${CMAKE_COMMAND} -E env SCANHOST_CAMERA_TOKEN=s3cret $<TARGET_FILE:scanhost> sim
+          --camera-bind 0.0.0.0 --camera-port 0 --speed 4 --duration 0.5)
+set_tests_properties(sim_cli_open_bind_with_a_token PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "camera 0.0.0.0:[0-9]+")
 # 1: it ran and failed; the message says why and what to do.
 cli_test(scan_cli_absent_port 1 "scanhost-no-such-port does not exist" scan --port /dev/scanhost-no-such-port
   --camera folder --camera-folder ${scan_tmp}/pickup --no-reconstruct)

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
 #include "app/scan_command.h"
 
 namespace {
@@ -91,6 +95,30 @@ TEST(ScanConfig, CommandLineOverridesTheFileAndIsValidatedToo) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("shots.reshoots"), std::string::npos) << e.what();
   }
+}
+
+// The network camera's token: the config file, over it the environment (ps cannot show it), over
+// both the flag.
+TEST(ScanConfig, TheCameraTokenComesFromTheFileTheEnvironmentOrTheFlag) {
+  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "token_scan.toml";
+  std::ofstream(file) << "[camera]\ntoken = \"from-file\"\n";
+  app::ScanRequest request;
+  request.config_file = file.string();
+  unsetenv(config::kCameraTokenVariable);
+  EXPECT_EQ(app::resolve_config(request).camera.token, "from-file");
+  setenv(config::kCameraTokenVariable, "from-environment", 1);
+  EXPECT_EQ(app::resolve_config(request).camera.token, "from-environment");
+  request.camera_token = "from-flag";
+  EXPECT_EQ(app::resolve_config(request).camera.token, "from-flag");
+  unsetenv(config::kCameraTokenVariable);
+}
+
+TEST(ScanConfig, IntegersBeyondAnIntAreRefusedNotCut) {
+  EXPECT_NE(error_of("images = 4294967304\n").find("images is out of range (is 4294967304)"),
+            std::string::npos);
+  EXPECT_NE(error_of("[motion]\nsettle_ms = -9223372036854775808\n").find("out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of("[camera]\ngpio_line = 4294967313\n").find("out of range"), std::string::npos);
 }
 
 TEST(ScanConfig, MissingFileIsAnError) {

@@ -12,6 +12,7 @@
 
 #include "camera/network_camera.h"
 #include "camera/network_socket.h"
+#include "capture_error.h"
 #include "sim/camera_server.h"
 #include "util/stop_signal.h"
 
@@ -71,14 +72,7 @@ camera::NetworkCamera client_of(const HostileCamera& camera, uint32_t timeout_ms
   return camera::NetworkCamera(o);
 }
 
-std::string capture_error(camera::NetworkCamera& cam) {
-  try {
-    cam.capture();
-  } catch (const CameraError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using simcam_test::capture_error;
 
 const std::string kGoodHeaderStart =
     R"({"v":1,"ok":true,"op":"capture","format":"jpeg","crc32":1,"width":8,"height":8,)";

@@ -8,6 +8,7 @@
 
 #include "camera/network_camera.h"
 #include "camera/network_socket.h"
+#include "capture_error.h"
 #include "sim/camera_server.h"
 #include "sim/render_exposure.h"
 
@@ -40,15 +41,7 @@ camera::NetworkCameraOptions client_for(const sim::CameraServer& server) {
   return o;
 }
 
-// The error message of a capture that must fail.
-std::string capture_error(camera::NetworkCamera& cam) {
-  try {
-    cam.capture();
-  } catch (const CameraError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using simcam_test::capture_error;
 
 // One raw request line and the reply header line, as a phone app would see them.
 nlohmann::json raw_exchange(uint16_t port, const std::string& line) {
