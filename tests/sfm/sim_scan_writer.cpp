@@ -20,8 +20,10 @@ constexpr double kCameraDistanceMm = 480, kCameraHeightMm = 160;
 SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& scan_options) {
   const int shots = scan_options.shots;
   sim::SceneOptions options;
-  options.objects = {sim::PlacedObject{scan_options.object, {0, 0}, 0}};
+  options.objects = {sim::PlacedObject{scan_options.object, {0, 0}, 0, scan_options.object_scale}};
   options.bunny_ply = scan_options.bunny_ply;
+  options.platter_tilt_deg = scan_options.platter_tilt_deg;
+  options.printed_platter = scan_options.printed_platter;
   const sim::Scene scene = sim::build_scene(options);
   const std::filesystem::path truth_dir = root / "groundtruth";
   if (scan_options.ground_truth) {

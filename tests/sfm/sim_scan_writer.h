@@ -1,5 +1,6 @@
-// A scan folder rendered by the simulator's virtual camera (sim/render.h), for the sfm tests and
-// bench-sfm: a vase on the textured platter in front of a still backdrop, `shots` evenly spaced
+// A scan folder rendered by the simulator's virtual camera (sim/render.h), for the sfm and dense
+// tests and bench-sfm: a vase (or another object) on the textured platter in front of a still
+// backdrop, `shots` evenly spaced
 // shots over one turn (640x480 unless told), the camera's true intrinsics in scan.json (as a
 // calibrated camera's would be) and each shot's true pose kept for the comparison.
 #pragma once
@@ -27,6 +28,9 @@ struct SimScanOptions {
   int width = 640;  // pixels; the height is 3/4 of it (the simulator's own size is 1280)
   sim::ObjectKind object = sim::ObjectKind::kVase;
   std::filesystem::path bunny_ply;  // needed for the bunny
+  float object_scale = 1;           // of the object's built-in size
+  float platter_tilt_deg = 0;       // the platter's top off the rotation axis (it wobbles)
+  bool printed_platter = false;     // a printed pattern on the platter, not the rubber mat
   // Also groundtruth/object.ply and groundtruth/cameras/NNNN.json, as `scanhost scan --sim`
   // writes them (static shots: the platter's angle is the commanded one).
   bool ground_truth = false;

@@ -5,6 +5,7 @@
 
 #include "mvs/depth_map_io.h"
 #include "mvs/tie_points.h"
+#include "util/stop_signal.h"
 
 namespace mvs {
 namespace fs = std::filesystem;
@@ -35,6 +36,7 @@ MvsSummary run_mvs(const fs::path& dense_root, const MvsOptions& options,
   std::vector<DepthNormalMap> maps(ws.views.size());
   double match_seconds = 0;
   for (size_t v = 0; v < ws.views.size(); ++v) {
+    util::throw_if_stopped();
     const auto view_start = std::chrono::steady_clock::now();
     std::vector<const View*> partners;
     for (size_t s : sources[v]) partners.push_back(&ws.views[s]);

@@ -4,6 +4,7 @@
 
 #include "cloud/ply.h"
 #include "geometry/ring_fit.h"
+#include "util/stop_signal.h"
 
 namespace pipeline {
 namespace fs = std::filesystem;
@@ -68,6 +69,7 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   result.mvs = stereo.mvs;
   result.fused_points = stereo.cloud.size();
   result.stages = std::move(stereo.stages);
+  util::throw_if_stopped();
 
   const auto clean_start = std::chrono::steady_clock::now();
   const std::optional<geometry::RingFit> ring =
@@ -95,6 +97,7 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   }();
   if (platter) result.clean.steps.insert(result.clean.steps.begin(), *platter);
   result.stages.push_back({"dense_cleanup", since(clean_start), {}});
+  util::throw_if_stopped();
   result.cloud = o.stereo.workspace / "cloud.ply";
   cloud::write_ply(cleaned, result.cloud);
   if (progress) {

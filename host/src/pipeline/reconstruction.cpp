@@ -151,10 +151,6 @@ std::optional<TurntableGeometry> turntable_of(const SparseStage& stage,
   t.camera_height_mm = value("camera_height_mm", &profile::MachineProfile::camera_height_mm);
   t.platter_diameter_mm =
       value("platter_diameter_mm", &profile::MachineProfile::platter_diameter_mm);
-  t.max_object_diameter_mm =
-      value("max_object_diameter_mm", &profile::MachineProfile::max_object_diameter_mm);
-  t.max_object_height_mm =
-      value("max_object_height_mm", &profile::MachineProfile::max_object_height_mm);
   return t;
 }
 
