@@ -21,9 +21,16 @@ void make_pipe() {
   });
 }
 
+// Async-signal-safe: an atomic store and one write(2) to the pipe, made before any handler.
+void signal_safe_stop() {
+  if (g_stop.exchange(true) || g_pipe[1] < 0) return;
+  const char byte = 1;
+  [[maybe_unused]] const ssize_t n = write(g_pipe[1], &byte, 1);
+}
+
 extern "C" void on_stop_signal(int) {
   const int saved = errno;  // a handler must leave errno as it found it
-  request_stop();
+  signal_safe_stop();
   errno = saved;
 }
 
@@ -62,11 +69,9 @@ int stop_fd() {
   return g_pipe[0];
 }
 
-// Async-signal-safe: an atomic store and one write(2) to a pipe made before any handler.
 void request_stop() {
-  if (g_stop.exchange(true) || g_pipe[1] < 0) return;
-  const char byte = 1;
-  [[maybe_unused]] const ssize_t n = write(g_pipe[1], &byte, 1);
+  make_pipe();  // a caller outside any handler may come first
+  signal_safe_stop();
 }
 
 void clear_stop() {
