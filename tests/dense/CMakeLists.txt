@@ -11,7 +11,7 @@ scanner_gtest(dense_accuracy_tests unit)
 
 add_library(dense_synthetic STATIC synthetic_scene.cpp)
 target_link_libraries(dense_synthetic PUBLIC scanhost_mvs)
-add_executable(dense_mvs_tests patch_match_test.cpp)
+add_executable(dense_mvs_tests patch_match_test.cpp platter_region_test.cpp)
 target_link_libraries(dense_mvs_tests PRIVATE dense_synthetic GTest::gtest_main)
 # Two of them fuse with COLMAP's stereo_fusion.
 scanner_gtest(dense_mvs_tests unit
@@ -25,16 +25,26 @@ target_link_libraries(dense_pipeline_tests PRIVATE scanhost_pipeline GTest::gtes
 scanner_gtest(dense_pipeline_tests e2e
   INTEGRATION DenseStage.ColmapWithCudaRunsItsOwnPatchMatchStereo
               DenseStage.BadInputsGiveClearErrors
+              DenseStage.DenseSizeZeroAsksTheUndistorterForNoLimit
   PROPERTIES TIMEOUT 600)
 
 # The issue's F-score test on the simulator's bunny; needs the simulator's renderer.
 if(TARGET scanhost_sim_camera)
-  add_executable(dense_bunny_tests bunny_scan_test.cpp platter_cut_test.cpp
+  add_executable(dense_bunny_tests bunny_scan_test.cpp platter_cut_test.cpp platter_cut_ci.cpp
     ../sfm/sim_scan_writer.cpp)
   target_include_directories(dense_bunny_tests PRIVATE ../sfm)
   target_link_libraries(dense_bunny_tests PRIVATE scanhost_pipeline scanhost_sim_camera
     GTest::gtest_main)
   scanner_gtest(dense_bunny_tests e2e PROPERTIES TIMEOUT 600)
+
+  # The platter cut's whole matrix (platter_matrix.cpp): hours, so not a CTest test. Not in `all`.
+  add_executable(platter_matrix_tests EXCLUDE_FROM_ALL platter_cut_test.cpp platter_matrix.cpp
+    ../sfm/sim_scan_writer.cpp)
+  target_include_directories(platter_matrix_tests PRIVATE ../sfm)
+  target_link_libraries(platter_matrix_tests PRIVATE scanhost_pipeline scanhost_sim_camera
+    GTest::gtest_main)
+  add_custom_target(check-platter-matrix COMMAND platter_matrix_tests DEPENDS platter_matrix_tests
+    USES_TERMINAL COMMENT "check-platter-matrix: the platter cut on every scan of its issue")
 else()
   add_test(NAME dense_bunny_skipped COMMAND ${CMAKE_COMMAND} -E echo
     "SKIP: the simulator's renderer (library scanhost_sim_camera) is not in this build")
@@ -52,9 +62,15 @@ if(TARGET scanhost_sim_camera)
   add_executable(bench_dense_stage EXCLUDE_FROM_ALL bench_dense_stage.cpp ../sfm/sim_scan_writer.cpp)
   target_include_directories(bench_dense_stage PRIVATE ../sfm)
   target_link_libraries(bench_dense_stage PRIVATE scanhost_pipeline scanhost_sim_camera)
+  # The platter's region left out of the PatchMatch against every pixel matched (a few minutes).
+  add_executable(bench_platter_region EXCLUDE_FROM_ALL bench_platter_region.cpp
+    ../sfm/sim_scan_writer.cpp)
+  target_include_directories(bench_platter_region PRIVATE ../sfm)
+  target_link_libraries(bench_platter_region PRIVATE scanhost_pipeline scanhost_sim_camera)
   add_custom_target(bench-dense COMMAND bench_dense COMMAND bench_dense_stage
-    DEPENDS bench_dense bench_dense_stage USES_TERMINAL
-    COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points; the dense stage of an 80-view scan")
+    COMMAND bench_platter_region
+    DEPENDS bench_dense bench_dense_stage bench_platter_region USES_TERMINAL
+    COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points; the dense stage of an 80-view scan; the platter's region")
 else()
   add_custom_target(bench-dense COMMAND bench_dense DEPENDS bench_dense USES_TERMINAL
     COMMENT "bench-dense: CPU MVS per view; DBSCAN and SOR against PCL on 1M points")

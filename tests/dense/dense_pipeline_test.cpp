@@ -228,4 +228,28 @@ TEST(DenseStage, BadInputsGiveClearErrors) {
   fs::remove_all(ws);
 }
 
+// --dense-size 0 ("as captured") is image_undistorter's -1: its 0 fails a check and aborts.
+TEST(DenseStage, DenseSizeZeroAsksTheUndistorterForNoLimit) {
+  const fs::path ws = temp_dir("full-size");
+  fs::create_directories(ws / "sparse");
+  for (const char* name : {"cameras.bin", "images.bin", "points3D.bin"}) {
+    std::ofstream(ws / "sparse" / name, std::ios::binary).write("\0\0\0\0\0\0\0\0", 8);
+  }
+  const fs::path wrapper = ws / "colmap-records", calls = ws / "calls.txt";
+  std::ofstream(wrapper) << "#!/bin/sh\necho \"$@\" >> " << calls.string() << "\nexit 1\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  pipeline::DenseOptions options;
+  options.stereo.workspace = ws;
+  options.stereo.image_dir = ws;
+  options.stereo.max_image_size = 0;
+  options.stereo.colmap = wrapper.string();
+  EXPECT_THROW(pipeline::run_dense(options, nullptr), colmap::ColmapError);
+  std::ifstream in(calls);
+  std::string call;
+  std::getline(in, call);
+  EXPECT_NE(call.find("image_undistorter"), std::string::npos) << call;
+  EXPECT_NE(call.find("--max_image_size -1"), std::string::npos) << call;
+  fs::remove_all(ws);
+}
+
 }  // namespace

@@ -21,6 +21,11 @@ double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// image_undistorter's --max_image_size: its "no limit" is -1 (0 fails a check and aborts).
+std::string undistorted_size(const StereoOptions& o) {
+  return std::to_string(o.max_image_size > 0 ? o.max_image_size : -1);
+}
+
 // Undistorts the SfM masks exactly as the images: image_undistorter run on links named as the
 // images. Returns false when the workspace has no masks.
 bool undistort_masks(const StereoOptions& o, colmap::ColmapRunner& colmap,
@@ -39,7 +44,7 @@ bool undistort_masks(const StereoOptions& o, colmap::ColmapRunner& colmap,
   colmap.run("dense_masks", "image_undistorter",
              {"--image_path", links.string(), "--input_path", (o.workspace / "sparse").string(),
               "--output_path", out.string(), "--output_type", "COLMAP", "--max_image_size",
-              std::to_string(o.max_image_size)});
+              undistorted_size(o)});
   fs::remove_all(o.workspace / "dense" / "masks");
   fs::rename(out / "images", o.workspace / "dense" / "masks");
   fs::remove_all(links);
@@ -112,10 +117,10 @@ StereoResult run_dense_stereo(const StereoOptions& o, const Progress& progress) 
   std::vector<std::string> names;
   for (const auto& [id, image] : model.images) names.push_back(image.name);
   fs::remove_all(dense);
-  colmap.run("dense_undistort", "image_undistorter",
-             {"--image_path", o.image_dir.string(), "--input_path", sparse.string(),
-              "--output_path", dense.string(), "--output_type", "COLMAP", "--max_image_size",
-              std::to_string(o.max_image_size)});
+  colmap.run(
+      "dense_undistort", "image_undistorter",
+      {"--image_path", o.image_dir.string(), "--input_path", sparse.string(), "--output_path",
+       dense.string(), "--output_type", "COLMAP", "--max_image_size", undistorted_size(o)});
   undistort_masks(o, colmap, names);
   fit_cameras_to_images(dense, colmap);
 

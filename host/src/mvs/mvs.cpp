@@ -44,7 +44,8 @@ MvsSummary run_mvs(const fs::path& dense_root, const MvsOptions& options,
       maps[v] = {cv::Mat::zeros(ws.views[v].gray.size(), CV_32F),
                  cv::Mat::zeros(ws.views[v].gray.size(), CV_32FC3), cv::Mat()};
     } else {
-      maps[v] = patch_match(ws.views[v], partners, depth_range(ws, v), options.patch_match);
+      maps[v] = patch_match(ws.views[v], partners, depth_range(ws, v), options.patch_match,
+                            options.platter ? &*options.platter : nullptr);
     }
     write_maps(dense_root, ws.views[v].name, "photometric", maps[v]);
     const double seconds = since(view_start);
@@ -59,6 +60,7 @@ MvsSummary run_mvs(const fs::path& dense_root, const MvsOptions& options,
   }
   const auto filtered = geometric_filter(ws.views, maps, sources, options.consistency);
   MvsSummary summary;
+  for (const DepthNormalMap& map : maps) summary.platter_pixels += map.platter_pixels;
   for (size_t v = 0; v < ws.views.size(); ++v) {
     write_maps(dense_root, ws.views[v].name, "geometric", filtered[v]);
     summary.depth_pixels += size_t(cv::countNonZero(filtered[v].depth));

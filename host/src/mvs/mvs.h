@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "mvs/consistency.h"
 #include "mvs/patch_match.h"
+#include "mvs/platter_region.h"
 #include "mvs/view_selection.h"
 
 namespace mvs {
@@ -17,6 +19,7 @@ struct MvsOptions {
   PatchMatchOptions patch_match;
   SelectionOptions selection;
   ConsistencyOptions consistency;
+  std::optional<PlatterRegion> platter;  // pixels that see only it are not matched
 };
 
 struct MvsSummary {
@@ -24,6 +27,7 @@ struct MvsSummary {
   double seconds = 0;
   double seconds_per_view = 0;  // PatchMatch only
   size_t depth_pixels = 0;      // after the geometric pass, over all views
+  size_t platter_pixels = 0;    // left to the platter's plane, over all views
 };
 
 using Progress = std::function<void(const std::string&)>;

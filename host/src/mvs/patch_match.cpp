@@ -61,13 +61,16 @@ struct Level {
   std::unique_ptr<PhotoConsistency> score;
   std::vector<Plane> plane;
   std::vector<float> cost, sum, spread;
-  std::vector<uint8_t> active;  // inside the mask, the image border and textured
+  // kMatched: inside the mask, the image border and textured; kPlatter: sees only the platter,
+  // holds its plane for the neighbours and is not matched.
+  std::vector<uint8_t> active;
 };
+constexpr uint8_t kMatched = 1, kPlatter = 2;
 
 class Solver {
  public:
-  Solver(const DepthRange& range, const PatchMatchOptions& options)
-      : range_(range), options_(options) {}
+  Solver(const DepthRange& range, const PatchMatchOptions& options, const PlatterRegion* platter)
+      : range_(range), options_(options), platter_(platter) {}
 
   // Level `index` of the pyramid: pixels start from `coarse`'s planes where it has them.
   void init(Level& level, const std::vector<const View*>& sources, const Level* coarse,
@@ -82,13 +85,22 @@ class Solver {
     level.sum.assign(n, 0);
     level.spread.assign(n, 0);
     level.active.assign(n, 0);
+    const cv::Mat platter = platter_ ? platter_only_depth(view, *platter_) : cv::Mat();
+    const Eigen::Vector3f platter_normal =
+        platter_ ? Eigen::Vector3f(view.R * platter_->up) : Eigen::Vector3f::Zero();
     tbb::parallel_for(border, h - border, [&](int y) {
       for (int x = border; x < w - border; ++x) {
         const size_t i = size_t(y) * w + x;
         if (!view.mask.empty() && !view.mask.at<uint8_t>(y, x)) continue;
-        if (!level.score->window_stats(x, y, &level.sum[i], &level.spread[i])) continue;
-        level.active[i] = 1;
         const Eigen::Vector3f ray = level.score->ray(x, y);
+        if (!platter.empty() && platter.at<float>(y, x) > 0) {
+          level.active[i] = kPlatter;
+          level.plane[i] = {platter.at<float>(y, x), facing(platter_normal, ray)};
+          level.cost[i] = 0;
+          continue;
+        }
+        if (!level.score->window_stats(x, y, &level.sum[i], &level.spread[i])) continue;
+        level.active[i] = kMatched;
         Random rng(options_.seed, x, y, -1 - index);
         level.plane[i] = random_plane(rng, ray, range_);
         if (coarse) {
@@ -118,7 +130,7 @@ class Solver {
     tbb::parallel_for(border, h - border, [&](int y) {
       for (int x = border + ((y + colour) & 1); x < w - border; x += 2) {
         const size_t i = size_t(y) * w + x;
-        if (!level.active[i]) continue;
+        if (level.active[i] != kMatched) continue;
         const Eigen::Vector3f ray = score.ray(x, y);
         Plane best = level.plane[i];
         float best_cost = level.cost[i];
@@ -162,6 +174,7 @@ class Solver {
  private:
   DepthRange range_;
   PatchMatchOptions options_;
+  const PlatterRegion* platter_;
 };
 
 DepthNormalMap to_maps(const Level& level, float max_cost) {
@@ -173,8 +186,10 @@ DepthNormalMap to_maps(const Level& level, float max_cost) {
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const size_t i = size_t(y) * w + x;
+      out.platter_pixels += level.active[i] == kPlatter;
+      if (level.active[i] != kMatched) continue;
       out.cost.at<float>(y, x) = level.cost[i];
-      if (!level.active[i] || level.cost[i] > max_cost) continue;
+      if (level.cost[i] > max_cost) continue;
       out.depth.at<float>(y, x) = level.plane[i].depth;
       const Eigen::Vector3f& n = level.plane[i].normal;
       out.normal.at<cv::Vec3f>(y, x) = cv::Vec3f(n.x(), n.y(), n.z());
@@ -186,7 +201,8 @@ DepthNormalMap to_maps(const Level& level, float max_cost) {
 }  // namespace
 
 DepthNormalMap patch_match(const View& ref, const std::vector<const View*>& sources,
-                           const DepthRange& range, const PatchMatchOptions& options) {
+                           const DepthRange& range, const PatchMatchOptions& options,
+                           const PlatterRegion* platter) {
   // The pyramid: level 0 is the input, each further level half the size of the one before.
   int levels = 1;
   const int longest = std::max(ref.width(), ref.height());
@@ -199,7 +215,7 @@ DepthNormalMap patch_match(const View& ref, const std::vector<const View*>& sour
       shrunk[l - 1].push_back(half_size(l == 1 ? *sources[s] : shrunk[l - 2][s + 1]));
     }
   }
-  const Solver solver(range, options);
+  const Solver solver(range, options, platter);
   // Refinement steps halve with every sweep, on from the coarse level to the finer ones.
   float step = 1;
   int sweep_index = 0;

@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "mvs/platter_region.h"
 #include "mvs/view.h"
 #include "mvs/view_selection.h"
 
@@ -27,14 +28,17 @@ struct PatchMatchOptions {
 };
 
 struct DepthNormalMap {
-  cv::Mat depth;   // CV_32F, z in the reference camera; 0: no depth
-  cv::Mat normal;  // CV_32FC3, unit, reference camera frame, towards the camera
-  cv::Mat cost;    // CV_32F, aggregated 1 - NCC
+  cv::Mat depth;              // CV_32F, z in the reference camera; 0: no depth
+  cv::Mat normal;             // CV_32FC3, unit, reference camera frame, towards the camera
+  cv::Mat cost;               // CV_32F, aggregated 1 - NCC
+  size_t platter_pixels = 0;  // left to the platter's plane, not matched (platter_region.h)
 };
 
 // Depth and normal of every pixel of `ref` inside its mask, matched against `sources` (at most
-// 16 are used, the first ones). Multi-threaded (TBB) over the rows of each half-sweep.
+// 16 are used, the first ones), but for the pixels that see only the `platter` (may be null).
+// Multi-threaded (TBB) over the rows of each half-sweep.
 DepthNormalMap patch_match(const View& ref, const std::vector<const View*>& sources,
-                           const DepthRange& range, const PatchMatchOptions& options);
+                           const DepthRange& range, const PatchMatchOptions& options,
+                           const PlatterRegion* platter = nullptr);
 
 }  // namespace mvs

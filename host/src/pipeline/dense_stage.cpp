@@ -1,6 +1,7 @@
 #include "pipeline/dense_stage.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "cloud/ply.h"
 #include "geometry/ring_fit.h"
@@ -63,7 +64,35 @@ int poisson_trim_for(size_t points) {
 
 DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
-  mvs::StereoResult stereo = mvs::run_dense_stereo(o.stereo, progress);
+  std::optional<geometry::RingFit> ring;
+  mvs::StereoOptions stereo_options = o.stereo;
+  if (o.remove_platter) {
+    const colmap::Model model = colmap::read_binary_model(o.stereo.workspace / "sparse");
+    ring = camera_ring(model);
+    if (ring && usable(o.turntable) && o.platter_region) {
+      std::vector<Eigen::Vector3f> points;
+      for (const auto& [id, point] : model.points) points.push_back(point.xyz.cast<float>());
+      std::string why;
+      stereo_options.mvs.platter =
+          mvs::platter_region(points, platter_geometry(*ring, *o.turntable), o.platter_at,
+                              o.platter_region_options, &why);
+      if (progress) {
+        char line[200];
+        const auto& region = stereo_options.mvs.platter;
+        const double mm = 1 / platter_geometry(*ring, *o.turntable).unit_mm;
+        if (region) {
+          std::snprintf(line, sizeof line,
+                        "mvs: the working volume is %.0f mm across and %.0f mm high; pixels that "
+                        "see only the platter outside it are not matched",
+                        2 * region->volume_radius * mm, region->volume_height * mm);
+        } else {
+          std::snprintf(line, sizeof line, "mvs: every pixel matched (%s)", why.c_str());
+        }
+        progress(line);
+      }
+    }
+  }
+  mvs::StereoResult stereo = mvs::run_dense_stereo(stereo_options, progress);
   DenseResult result;
   result.engine = stereo.engine;
   result.mvs = stereo.mvs;
@@ -72,9 +101,6 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   util::throw_if_stopped();
 
   const auto clean_start = std::chrono::steady_clock::now();
-  const std::optional<geometry::RingFit> ring =
-      o.remove_platter ? camera_ring(colmap::read_binary_model(o.stereo.workspace / "sparse"))
-                       : std::nullopt;
   std::optional<cloud::CleanStep> platter;
   const cloud::PointCloud cleaned = [&] {
     if (!ring) return cloud::clean(stereo.cloud, o.clean, &result.clean);

@@ -34,6 +34,10 @@ struct DenseOptions {
   // The platter cut by the machine's geometry when known; else by the densest plane (guessed).
   std::optional<TurntableGeometry> turntable;
   cloud::PlatterGeometryOptions platter_at;
+  // With the turntable's geometry, the pixels that see only the platter are not matched
+  // (mvs/platter_region.h).
+  bool platter_region = true;
+  mvs::PlatterRegionOptions platter_region_options;
   cloud::PlatterOptions platter;
   cloud::CleanOptions clean;
   bool mesh = false;

@@ -18,7 +18,8 @@ json dense_json(const DenseResult& r) {
     dense["mvs"] = {{"views", r.mvs.views},
                     {"seconds", r.mvs.seconds},
                     {"seconds_per_view", r.mvs.seconds_per_view},
-                    {"depth_pixels", r.mvs.depth_pixels}};
+                    {"depth_pixels", r.mvs.depth_pixels},
+                    {"platter_pixels", r.mvs.platter_pixels}};
   }
   for (const auto& step : r.clean.steps) {
     dense["cleanup"].push_back({{"step", step.name},

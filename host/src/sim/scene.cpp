@@ -85,7 +85,7 @@ Scene build_scene(const SceneOptions& o) {
   Scene scene;
   enum : int { kPlatterTex, kWallTex, kTableTex, kBaseTex, kMatteTex };
   scene.textures = {
-      make_texture(o.printed_platter ? TextureStyle::kPosters : TextureStyle::kRubberMat,
+      make_texture(o.printed_platter ? TextureStyle::kFeatureMat : TextureStyle::kRubberMat,
                    o.texture_seed + (o.printed_platter ? 13 : 0)),
       make_texture(TextureStyle::kPosters, o.texture_seed),
       make_texture(TextureStyle::kWood, o.texture_seed),

@@ -87,6 +87,22 @@ void draw_posters(cv::Mat& t, cv::RNG& rng) {
   finish(t, rng, 4, 1.3);
 }
 
+// Random, not repeating: a mat of letters or a grid would give the mapper look-alike features.
+void draw_feature_mat(cv::Mat& t, cv::RNG& rng) {
+  const int n = t.rows;
+  t = smooth_noise(rng, n, 3, 225, 245);
+  for (int i = 0; i < n * n / 600; ++i) {
+    cv::circle(t, random_point(rng, n), rng.uniform(2, 14), random_colour(rng, 0, 120), cv::FILLED,
+               cv::LINE_AA);
+  }
+  for (int i = 0; i < n * n / 6000; ++i) {
+    const cv::Point a = random_point(rng, n);
+    const cv::Point b = a + cv::Point(rng.uniform(-40, 41), rng.uniform(-40, 41));
+    cv::line(t, a, b, random_colour(rng, 0, 160), rng.uniform(2, 6), cv::LINE_AA);
+  }
+  finish(t, rng, 4, 1.2);
+}
+
 void draw_wood(cv::Mat& t, cv::RNG& rng) {
   const int n = t.rows;
   // Streaks: noise stretched 32 times along x.
@@ -124,6 +140,9 @@ cv::Mat make_texture(TextureStyle style, uint32_t seed, int size) {
       break;
     case TextureStyle::kPosters:
       draw_posters(t, rng);
+      break;
+    case TextureStyle::kFeatureMat:
+      draw_feature_mat(t, rng);
       break;
     case TextureStyle::kWood:
       draw_wood(t, rng);

@@ -13,12 +13,13 @@ namespace sim {
 constexpr float kTexelMm = 0.4f;
 
 enum class TextureStyle {
-  kSpeckled,   // objects: overlapping coloured blobs, strokes and fine grain
-  kRubberMat,  // the platter: dark mat with light dots and rings
-  kPosters,    // the backdrop: rectangles, letters and blobs, like a cluttered wall
-  kWood,       // the table: streaks along one direction
-  kMatte,      // the low-texture object: one colour, barely any variation
-  kFlatWhite,  // exactly uniform white, for geometric tests
+  kSpeckled,    // objects: overlapping coloured blobs, strokes and fine grain
+  kRubberMat,   // the platter: dark mat with light dots and rings
+  kPosters,     // the backdrop: rectangles, letters and blobs, like a cluttered wall
+  kFeatureMat,  // a printed platter: random dark dots and strokes on paper, as scanning mats carry
+  kWood,        // the table: streaks along one direction
+  kMatte,       // the low-texture object: one colour, barely any variation
+  kFlatWhite,   // exactly uniform white, for geometric tests
 };
 
 // A square CV_8UC3 (BGR) texture of `size` texels; the same style and seed give the same image.
