@@ -13,6 +13,8 @@ packages=(
   libserialport-dev libgpiod-dev libgphoto2-dev
   # vision and reconstruction
   libopencv-dev libjpeg-dev colmap libpcl-dev libeigen3-dev libnanoflann-dev libtbb-dev
+  # meshes: the files (STL, GLB, OBJ, PLY) and the web copy's simplification
+  libassimp-dev libmeshoptimizer-dev
   # small host libraries
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests, fuzzing and benchmarks
@@ -23,6 +25,10 @@ packages=(
   # read the wiring and BOM tables (~23 MB)
   openscad openscad-mcad admesh libcsv-dev
 )
+
+# Node.js for the Khronos glTF validator the mesh tests run (npm's gltf-validator): Debian's,
+# unless the machine has its own.
+command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -19,6 +19,8 @@
 #include "cloud/ply.h"
 #include "colmap/model.h"
 #include "evaluation/ground_truth_accuracy.h"
+#include "mesh/mesh_export.h"
+#include "mesh/topology.h"
 #include "pipeline/reconstruction.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
@@ -74,6 +76,48 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   // Measured 0 and 1 such points (dense runs are not repeatable: COLMAP's sparse points differ).
   EXPECT_LE(truth["far_ratio"].get<double>(), 5e-4) << out.str();
   std::cout << out.str().substr(out.str().rfind("dense ("));
+
+  // The mesh (issue: "a watertight, coloured mesh in millimetres"), on by default: closed, one
+  // part, in the platter's frame, against the true mesh once mapped into the truth's frame.
+  const nlohmann::json& mesh = metrics["mesh"];
+  ASSERT_TRUE(mesh.is_object()) << out.str();
+  EXPECT_EQ(mesh["units"], "mm");
+  EXPECT_TRUE(mesh["watertight"].get<bool>()) << mesh.dump();
+  EXPECT_EQ(mesh["components"].get<int>(), 1) << mesh.dump();
+  const cloud::TriangleMesh print = ::mesh::read_mesh(mesh["files"]["stl"].get<std::string>());
+  const ::mesh::Topology closed = ::mesh::topology(print);
+  EXPECT_TRUE(closed.watertight()) << "the STL as written";
+  const nlohmann::json& frame = metrics["dense"]["frame"];
+  Eigen::Matrix3f rotation;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) rotation(i, j) = frame["rotation"][i][j].get<float>();
+  }
+  const Eigen::Vector3f origin(frame["origin"][0].get<float>(), frame["origin"][1].get<float>(),
+                               frame["origin"][2].get<float>());
+  const float unit = frame["unit_mm"].get<float>();
+  const auto scan_truth = evaluation::read_scan_ground_truth(scan);
+  ASSERT_TRUE(scan_truth);
+  const evaluation::GroundTruthFit fit = evaluation::fit_to_ground_truth(
+      colmap::read_binary_model(scan / "reconstruction" / "sparse"), *scan_truth);
+  cloud::TriangleMesh in_truth = print;
+  for (Eigen::Vector3f& v : in_truth.vertices) {
+    const Eigen::Vector3f model = rotation.transpose() * v * unit + origin;
+    v = fit.alignment.apply(model.cast<double>()).cast<float>();
+  }
+  const evaluation::CloudAccuracy surface = evaluation::measure_accuracy(
+      evaluation::sample_surface(in_truth, 100000, 7), scan_truth->mesh);
+  const double true_volume =
+      ::mesh::topology(::mesh::with_holes_closed(scan_truth->mesh, nullptr)).volume;
+  std::cout << "mesh: F " << surface.fscore << " (precision " << surface.precision << ", recall "
+            << surface.recall << "), p90 " << surface.accuracy_p90 / surface.diagonal
+            << " of the diagonal, volume " << closed.volume << " mm3 against " << true_volume
+            << "\n";
+  // The issue's bounds: F-score >= 0.9 at 1 % of the diagonal, the volume within 3 % (of the true
+  // mesh's with its holes closed: the Stanford bunny's base is open), and the mesh's 90th
+  // percentile distance to the truth within 2 % of the diagonal. Measured: F 0.951, 0.85 %, 0.66 %.
+  EXPECT_GE(surface.fscore, 0.9);
+  EXPECT_NEAR(closed.volume, true_volume, 0.03 * true_volume);
+  EXPECT_LE(surface.accuracy_p90, 0.02 * surface.diagonal);
 }
 
 TEST(DenseBunny, AQuickUncalibratedScanLeavesNoPlatter) {

@@ -12,6 +12,7 @@
 #include "colmap/model.h"
 #include "mvs/dense_stereo.h"
 #include "pipeline/dense_stage.h"
+#include "pipeline/mesh_stage.h"
 #include "pipeline/metrics_json.h"
 #include "sfm/masks.h"
 #include "sfm/reference_poses.h"
@@ -60,7 +61,7 @@ void write_true_model(const fs::path& par, const fs::path& workspace) {
 // the SfM stage makes them (sfm::object_mask), against the data set's black backdrop as the
 // empty-platter photo: grey-level threshold 50, so that the dark grey support behind the temple's
 // base is background, and no growing, so that the silhouette does not bleed.
-pipeline::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
+pipeline::DenseResult run_temple(const fs::path& ws, bool masks) {
   const fs::path data = fs::path(SCANNER_DATA_DIR) / "middlebury" / "templeSparseRing";
   write_true_model(data / "templeSR_par.txt", ws);
   if (masks) {
@@ -83,7 +84,6 @@ pipeline::DenseResult run_temple(const fs::path& ws, bool mesh, bool masks) {
   options.stereo.mvs.patch_match.iterations = 3;
   options.stereo.fusion_min_pixels = 3;
   options.stereo.colmap_cuda = false;
-  options.mesh = mesh;
   return pipeline::run_dense(options, nullptr);
 }
 
@@ -108,14 +108,13 @@ double share_in_true_box(const cloud::PointCloud& cloud) {
   } while (0)
 
 // The whole stage end to end without masks: cloud.ply with normals and the right colours, the
-// Poisson mesh, the cleanup steps, metrics.json. Without masks the support behind the temple's
+// cleanup steps, metrics.json, then the mesh stage. Without masks the support behind the temple's
 // base, a real surface the views agree on and joined to the temple where they touch, stays in
 // the cloud (no fusion bound or DBSCAN eps separates it): 90.9 % inside the true box, measured.
 TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
   TEMPLE_REQUIREMENTS();
   const fs::path ws = temp_dir("temple");
-  const pipeline::DenseResult result = run_temple(ws, true, false);
-  ASSERT_TRUE(result.mesh && fs::exists(*result.mesh));
+  const pipeline::DenseResult result = run_temple(ws, false);
   EXPECT_EQ(result.engine, "cpu-patchmatch");
   EXPECT_EQ(result.mvs.views, 16u);
   const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
@@ -128,11 +127,22 @@ TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
   EXPECT_GE(share_in_true_box(cloud), 0.85);  // a bound against getting worse
   ASSERT_EQ(result.clean.steps.size(), 2u);
   EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
-  pipeline::write_metrics_json({{}, result, {}}, ws / "metrics.json");
+  pipeline::write_metrics_json({{}, result, {}, {}}, ws / "metrics.json");
   std::ifstream in(ws / "metrics.json");
   const nlohmann::json metrics = nlohmann::json::parse(in);
   EXPECT_EQ(metrics["dense"]["cleanup"][1]["points_after"], cloud.size());
   EXPECT_GE(metrics["dense"]["stages"].size(), 5u);
+
+  // The mesh stage on it: no platter here, so in the model's units, closed by Poisson itself.
+  const pipeline::MeshResult mesh = pipeline::run_mesh_stage(result, ws, {});
+  EXPECT_EQ(mesh.units, "model units");
+  EXPECT_EQ(mesh.bottom_points, 0u);
+  EXPECT_TRUE(mesh.topology.watertight()) << mesh.topology.open_edges << " open edges, "
+                                          << mesh.topology.non_manifold_edges << " non-manifold";
+  EXPECT_EQ(mesh.topology.components, 1u);
+  for (const fs::path& file : {mesh.stl, mesh.glb, mesh.obj, mesh.ply}) {
+    EXPECT_GT(fs::file_size(file), 1000u) << file;
+  }
   fs::remove_all(ws);
 }
 
@@ -141,7 +151,7 @@ TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
 TEST(DenseStage, TempleSparseRingCloudLiesInsideTheTrueBoundingBox) {
   TEMPLE_REQUIREMENTS();
   const fs::path ws = temp_dir("temple-box");
-  const pipeline::DenseResult result = run_temple(ws, false, true);
+  const pipeline::DenseResult result = run_temple(ws, true);
   const cloud::PointCloud cloud = cloud::read_ply_cloud(ws / "cloud.ply");
   ASSERT_GT(cloud.size(), 2000u);
   EXPECT_GE(share_in_true_box(cloud), 0.99) << cloud.size() << " points";
@@ -223,8 +233,6 @@ TEST(DenseStage, BadInputsGiveClearErrors) {
   } catch (const colmap::ColmapError& e) {
     EXPECT_NE(std::string(e.what()).find("image_undistorter"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(pipeline::poisson_trim_for(1000), 0);
-  EXPECT_GT(pipeline::poisson_trim_for(1000000), pipeline::poisson_trim_for(1000));
   fs::remove_all(ws);
 }
 

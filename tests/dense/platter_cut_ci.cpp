@@ -5,9 +5,16 @@
 
 namespace platter_test {
 
-INSTANTIATE_TEST_SUITE_P(Objects, PlatterCut,
-                         testing::Values(PlatterCase{"bunny-24-tilted-1deg",
-                                                     sim::ObjectKind::kBunny, 24, 640, 1, 1}),
-                         case_name);
+namespace {
+
+PlatterCase tilted_bunny() {
+  PlatterCase c{"bunny-24-tilted-1deg", sim::ObjectKind::kBunny, 24};
+  c.tilt_deg = 1;
+  return c;
+}
+
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Objects, PlatterCut, testing::Values(tilted_bunny()), case_name);
 
 }  // namespace platter_test

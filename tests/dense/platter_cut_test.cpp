@@ -142,10 +142,12 @@ TEST_P(PlatterCut, LeavesNoPlatterAndKeepsTheFoot) {
   for (const Eigen::Vector3f& p : fused) {
     if (top->height(p) > 1.0 && p.head<2>().norm() < rim_mm) true_cut.points.push_back(p);
   }
-  const pipeline::ReconstructCommand defaults;
+  // DBSCAN with the reconstruction's own radius, in mm: an automatic one would follow the cut's
+  // few points of difference, and on a fragmented cloud (16 shots) keep another cluster.
   cloud::CleanOptions clean;
-  clean.dbscan_options.eps = defaults.dbscan_eps;
-  clean.dbscan_options.min_points = defaults.dbscan_min_points;
+  clean.dbscan_options.eps =
+      static_cast<float>(metrics["dense"]["eps"].get<double>() * fit.alignment.scale);
+  clean.dbscan_options.min_points = pipeline::ReconstructCommand().dbscan_min_points;
   cloud::CleanReport report;
   const cloud::PointCloud reference_cloud = cloud::clean(true_cut, clean, &report);
   const evaluation::CloudAccuracy ours = evaluation::measure_accuracy(cleaned, truth->mesh);

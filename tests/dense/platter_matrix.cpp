@@ -1,7 +1,8 @@
-// The platter cut's whole matrix from its issue, too long for CI (hours on two cores): the bunny,
-// the vase and the box at 16, 24, 36 and 80 shots, at 640x480 and 1280x960, uncalibrated as a
-// quick scan is; then a printed platter, a platter tilted 1 degree, and an object smaller than a
-// tenth of the platter. `ninja check-platter-matrix` runs it (docs/testing.md has the last run);
+// The platter cut's whole matrix from its issue, too long for CI (an hour on two cores): the
+// bunny, the vase and the box at 16, 24, 36 and 80 shots, at 640x480 and 1280x960, uncalibrated
+// as a quick scan is and calibrated as a machine is after `scanhost calibrate`; then a printed
+// platter, a platter tilted 1 degree, and an object smaller than a tenth of the platter. `ninja
+// check-platter-matrix` runs it (docs/testing.md has the last run);
 // --gtest_filter picks cases by name, e.g. 'Matrix/PlatterCut.*/vase_16_640'.
 #include <vector>
 
@@ -15,12 +16,16 @@ std::vector<PlatterCase> matrix() {
                                                              {"vase", sim::ObjectKind::kVase},
                                                              {"box", sim::ObjectKind::kBox}};
   std::vector<PlatterCase> cases;
-  for (const int width : {640, 1280}) {
-    for (const auto& [name, kind] : objects) {
-      for (const int shots : {16, 24, 36, 80}) {
-        cases.push_back(
-            {std::string(name) + "-" + std::to_string(shots) + "-" + std::to_string(width), kind,
-             shots, width});
+  for (const bool calibrated : {false, true}) {
+    for (const int width : {640, 1280}) {
+      for (const auto& [name, kind] : objects) {
+        for (const int shots : {16, 24, 36, 80}) {
+          PlatterCase c{std::string(name) + "-" + std::to_string(shots) + "-" +
+                            std::to_string(width) + (calibrated ? "-calibrated" : ""),
+                        kind, shots, width};
+          c.calibrated = calibrated;
+          cases.push_back(c);
+        }
       }
     }
   }

@@ -70,7 +70,9 @@ TEST(PlatterOnlyDepth, IsTheTopsDepthWhereTheRayMissesTheWorkingVolume) {
         const Eigen::Vector3f p = view.center() + (hit - view.center()) * (k / 400.0f);
         crosses |= p.z() <= region.volume_height && p.head<2>().norm() <= region.volume_radius;
       }
-      if (crosses) EXPECT_EQ(got, 0) << "through the working volume: " << x << "," << y;
+      if (crosses) {
+        EXPECT_EQ(got, 0) << "through the working volume: " << x << "," << y;
+      }
       ++checked;
     }
   }

@@ -64,8 +64,8 @@ TEST(Masks, WrittenMasksKeepTheObjectAndDropTheBackground) {
   }
   sfm::MaskOptions options;
   options.grow_fraction = 0;
-  const sfm::MaskSummary summary =
-      sfm::write_masks(dir.path(), names, std::nullopt, dir.path() / "masks", options);
+  const sfm::MaskSummary summary = sfm::write_masks(
+      dir.path(), names, std::nullopt, dir.path() / "masks", options, dir.path() / "mvs-masks");
   EXPECT_NE(summary.background_source.find("temporal median of 9"), std::string::npos);
   EXPECT_TRUE(summary.untrusted.empty());
   for (int i = 0; i < kShots; ++i) {
@@ -74,6 +74,10 @@ TEST(Masks, WrittenMasksKeepTheObjectAndDropTheBackground) {
         cv::imread((dir.path() / "masks" / (names[i] + ".png")).string(), cv::IMREAD_GRAYSCALE);
     ASSERT_FALSE(mask.empty()) << names[i];
     EXPECT_GT(intersection_over_union(mask, object_silhouette(i)), 0.9) << names[i];
+    const cv::Mat dense =
+        cv::imread((dir.path() / "mvs-masks" / (names[i] + ".png")).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_EQ(dense.size(), mask.size()) << names[i];
+    EXPECT_GT(intersection_over_union(dense, object_silhouette(i)), 0.9) << names[i];
   }
   const double object_share = cv::countNonZero(object_silhouette(0)) / double(kWidth * kHeight);
   EXPECT_NEAR(summary.mean_kept_fraction, object_share, 0.03);
@@ -94,6 +98,34 @@ TEST(Masks, EmptyPlatterPhotoIsUsedWhenGiven) {
   const cv::Mat mask = cv::imread((dir.path() / "masks/b.png.png").string(), cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(mask.empty());
   EXPECT_GT(intersection_over_union(mask, object_silhouette(1)), 0.9);
+}
+
+// A ring-shaped object: the SfM mask fills its hole, where the still background shows; the dense
+// stage's mask leaves the hole out and keeps the ring, also the specks of the ring's texture that
+// happen to match the background.
+TEST(Masks, DenseMasksLeaveOutTheStillBackgroundInsideTheObject) {
+  const cv::Mat background = textured_background();
+  cv::Mat ring = cv::Mat::zeros(kHeight, kWidth, CV_8U), hole = ring.clone();
+  cv::circle(ring, cv::Point(160, 120), 60, 255, cv::FILLED);
+  cv::circle(hole, cv::Point(160, 120), 25, 255, cv::FILLED);
+  ring &= ~hole;
+  cv::Mat image = background.clone();
+  cv::Mat object(kHeight, kWidth, CV_8UC3);
+  cv::RNG rng(3);
+  rng.fill(object, cv::RNG::UNIFORM, cv::Scalar(0, 0, 120), cv::Scalar(80, 80, 255));
+  for (int k = 0; k < 20; ++k) {  // a few 2x2 specks coloured as the background behind them
+    const cv::Rect speck(120 + 4 * k, 80, 2, 2);
+    background(speck).copyTo(object(speck));
+  }
+  object.copyTo(image, ring);
+  const sfm::MaskOptions options;
+  const cv::Mat sfm_mask = sfm::object_mask(image, background, options);
+  EXPECT_GT(cv::countNonZero(sfm_mask & hole), 0.95 * cv::countNonZero(hole)) << "filled";
+  const cv::Mat dense = sfm::without_still_background(sfm_mask, image, background, options);
+  EXPECT_LT(cv::countNonZero(dense & hole), 0.05 * cv::countNonZero(hole));
+  EXPECT_GT(intersection_over_union(dense, ring), 0.95);
+  EXPECT_EQ(cv::countNonZero(dense & ~sfm_mask), 0) << "never beyond the SfM mask";
+  EXPECT_EQ(cv::countNonZero(dense(cv::Rect(120, 80, 80, 2))), 160) << "the specks are kept";
 }
 
 TEST(Masks, ImageThatCannotBeDecodedIsNamed) {

@@ -2,7 +2,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(spdlog CONFIG REQUIRED)
 add_library(scanhost_app STATIC
-  board_command.cpp number_flags.cpp ports_command.cpp reconstruct_command.cpp scan_command.cpp
+  board_command.cpp export_command.cpp number_flags.cpp ports_command.cpp reconstruct_command.cpp scan_command.cpp
   selfcheck.cpp sim_command.cpp sim_flags.cpp)
 target_include_directories(scanhost_app PUBLIC ${SCANHOST_SRC})
 target_link_libraries(scanhost_app PUBLIC scanhost_pipeline scanhost_capture scanhost_sim

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/board_command.h"
+#include "app/export_command.h"
 #include "app/number_flags.h"
 #include "app/ports_command.h"
 #include "app/reconstruct_command.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   app::add_board_command(app, &exit_code);
   app::add_reconstruct_command(app, &exit_code);
   app::add_calibrate_command(app, &exit_code);
+  app::add_export_command(app, &exit_code);
   app::refuse_non_finite_numbers(app);
 
   try {

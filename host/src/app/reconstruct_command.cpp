@@ -70,7 +70,10 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
           [](std::string& program) { return colmap::program_problem(program).value_or(""); }, "",
           "colmap"));
   sub->add_flag("!--sparse-only", command->dense, "Stop after the sparse model (no dense cloud)");
-  sub->add_flag("--mesh", command->mesh, "Also a Poisson mesh (mesh.ply) from the cleaned cloud");
+  sub->add_flag("!--no-mesh", command->mesh,
+                "No mesh (by default mesh.stl, .glb, .obj and .ply from the cleaned cloud)");
+  sub->add_flag("--open-bottom", command->open_bottom,
+                "Leave the mesh's unseen underside open to Poisson, not flat at the platter");
   sub->add_flag("!--keep-platter", command->remove_platter,
                 "Keep the turntable's platter in a scan's cloud (it is cut by default)");
   sub->add_flag("--keep-workspace", command->keep_workspace,

@@ -29,7 +29,8 @@ struct PointCloud {
 
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;
-  std::vector<Eigen::Vector3i> triangles;  // indices into vertices
+  std::vector<Color> colors;               // empty or one per vertex
+  std::vector<Eigen::Vector3i> triangles;  // indices into vertices, counter-clockwise outside
 };
 
 }  // namespace cloud

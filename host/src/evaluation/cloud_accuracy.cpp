@@ -16,10 +16,8 @@
 
 namespace evaluation {
 
-namespace {
-
-// `count` points uniform over the mesh's area: a triangle by its area, then a uniform point in it.
-std::vector<Eigen::Vector3f> sample_by_area(const cloud::TriangleMesh& mesh, size_t count,
+// A triangle by its area, then a uniform point in it.
+std::vector<Eigen::Vector3f> sample_surface(const cloud::TriangleMesh& mesh, size_t count,
                                             uint32_t seed) {
   std::vector<double> cumulative(mesh.triangles.size());
   double total = 0;
@@ -50,6 +48,8 @@ std::vector<Eigen::Vector3f> sample_by_area(const cloud::TriangleMesh& mesh, siz
   }
   return samples;
 }
+
+namespace {
 
 double share_within(const std::vector<double>& distances, double limit) {
   const auto n =
@@ -85,7 +85,7 @@ CloudAccuracy measure_accuracy(const std::vector<Eigen::Vector3f>& points,
                     [&](size_t i) { accuracy[i] = to_mesh.distance(points[i]); });
 
   const std::vector<Eigen::Vector3f> samples =
-      sample_by_area(mesh, options.mesh_samples, options.seed);
+      sample_surface(mesh, options.mesh_samples, options.seed);
   const cloud::NeighborIndex to_cloud(points);
   std::vector<double> completeness(samples.size());
   tbb::parallel_for(size_t{0}, samples.size(), [&](size_t i) {

@@ -38,6 +38,11 @@ struct CloudAccuracy {
   double far_ratio = 0;
 };
 
+// `count` points uniform over the mesh's area, the same for the same seed. Throws
+// std::invalid_argument for a mesh without area.
+std::vector<Eigen::Vector3f> sample_surface(const cloud::TriangleMesh& mesh, size_t count,
+                                            uint32_t seed);
+
 // Measures `points` against `mesh`. Throws std::invalid_argument for an empty cloud, a mesh
 // without triangles or area, or a non-positive τ.
 CloudAccuracy measure_accuracy(const std::vector<Eigen::Vector3f>& points,

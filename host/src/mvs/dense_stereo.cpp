@@ -26,11 +26,13 @@ std::string undistorted_size(const StereoOptions& o) {
   return std::to_string(o.max_image_size > 0 ? o.max_image_size : -1);
 }
 
-// Undistorts the SfM masks exactly as the images: image_undistorter run on links named as the
-// images. Returns false when the workspace has no masks.
+// Undistorts the masks exactly as the images: image_undistorter run on links named as the
+// images. The dense stage's own (mvs-masks/, sfm/masks.h) when the sparse stage wrote them, else
+// the SfM's. Returns false when the workspace has no masks.
 bool undistort_masks(const StereoOptions& o, colmap::ColmapRunner& colmap,
                      const std::vector<std::string>& names) {
-  const fs::path masks = o.workspace / "masks";
+  fs::path masks = o.workspace / "mvs-masks";
+  if (!fs::is_directory(masks)) masks = o.workspace / "masks";
   if (!fs::is_directory(masks)) return false;
   const fs::path links = o.workspace / "dense-mask-links", out = o.workspace / "dense-masks";
   fs::remove_all(links);

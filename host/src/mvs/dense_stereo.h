@@ -16,7 +16,7 @@
 namespace mvs {
 
 struct StereoOptions {
-  std::filesystem::path workspace;  // holds sparse/ and, when masks were made, masks/
+  std::filesystem::path workspace;  // holds sparse/ and, when masks were made, masks/ (mvs-masks/)
   std::filesystem::path image_dir;  // the images the sparse model names
   int max_image_size = 640;         // longest side of the dense images (0: as captured)
   MvsOptions mvs;

@@ -8,7 +8,6 @@
 #include "util/stop_signal.h"
 
 namespace pipeline {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -50,25 +49,35 @@ cloud::PlatterGeometry platter_geometry(const geometry::RingFit& ring,
   return g;
 }
 
+PlatterFrame platter_frame(const cloud::PlatterGeometry& g, const cloud::PlatterCut& cut,
+                           const Eigen::Vector3f& first_camera) {
+  PlatterFrame frame;
+  const Eigen::Vector3f axis = g.up.normalized(), z = cut.normal.normalized();
+  frame.origin = g.centre + axis * float(cut.height - cut.expected_height);
+  const Eigen::Vector3f towards = first_camera - frame.origin;
+  const Eigen::Vector3f x = (towards - towards.dot(z) * z).normalized();
+  frame.rotation.row(0) = x;
+  frame.rotation.row(1) = z.cross(x);
+  frame.rotation.row(2) = z;
+  frame.unit_mm = g.unit_mm;
+  return frame;
+}
+
 bool usable(const std::optional<TurntableGeometry>& t) {
   return t && t->camera_distance_mm > 0 && t->camera_height_mm > 0 && t->platter_diameter_mm > 0;
 }
 
 }  // namespace
 
-int poisson_trim_for(size_t points) {
-  if (points < 20000) return 0;
-  if (points < 200000) return 4;
-  return 7;
-}
-
 DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   std::optional<geometry::RingFit> ring;
+  Eigen::Vector3f first_camera = Eigen::Vector3f::Zero();
   mvs::StereoOptions stereo_options = o.stereo;
   if (o.remove_platter) {
     const colmap::Model model = colmap::read_binary_model(o.stereo.workspace / "sparse");
     ring = camera_ring(model);
+    if (!model.images.empty()) first_camera = model.images.begin()->second.center().cast<float>();
     if (ring && usable(o.turntable) && o.platter_region) {
       std::vector<Eigen::Vector3f> points;
       for (const auto& [id, point] : model.points) points.push_back(point.xyz.cast<float>());
@@ -112,6 +121,7 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
           stereo.cloud, platter_geometry(*ring, *o.turntable), o.platter_at, &cut, &*platter);
       if (cut.refined) {
         result.platter = cut;
+        result.frame = platter_frame(platter_geometry(*ring, *o.turntable), cut, first_camera);
         return cloud::clean(rest, o.clean, &result.clean);
       }
       why = platter->detail + " (check the profile's [camera] distance_mm and height_mm)";
@@ -128,18 +138,6 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   cloud::write_ply(cleaned, result.cloud);
   if (progress) {
     progress("cloud: " + std::to_string(cleaned.size()) + " points in " + result.cloud.string());
-  }
-  if (o.mesh) {
-    colmap::ColmapRunner colmap(o.stereo.workspace / "logs", progress, o.stereo.colmap);
-    const int trim = o.mesh_trim ? *o.mesh_trim : poisson_trim_for(cleaned.size());
-    const fs::path mesh = o.stereo.workspace / "mesh.ply";
-    colmap.run("dense_mesh", "poisson_mesher",
-               {"--input_path", result.cloud.string(), "--output_path", mesh.string(),
-                "--PoissonMeshing.trim", std::to_string(trim), "--PoissonMeshing.num_threads",
-                std::to_string(o.stereo.threads)});
-    result.mesh = mesh;
-    const std::vector<colmap::StageTiming> meshing = colmap.timings();
-    result.stages.insert(result.stages.end(), meshing.begin(), meshing.end());
   }
   result.seconds = since(start);
   return result;

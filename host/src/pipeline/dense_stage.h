@@ -1,7 +1,6 @@
 // The dense stage of a reconstruction: dense stereo on the sparse model (mvs/dense_stereo.h),
 // the platter cut along the camera ring's axis (optional), DBSCAN, SOR and radius cleanup
-// (cloud::clean) into <workspace>/cloud.ply, and optionally COLMAP's poisson_mesher into
-// <workspace>/mesh.ply.
+// (cloud::clean) into <workspace>/cloud.ply.
 #pragma once
 
 #include <filesystem>
@@ -40,8 +39,18 @@ struct DenseOptions {
   mvs::PlatterRegionOptions platter_region_options;
   cloud::PlatterOptions platter;
   cloud::CleanOptions clean;
-  bool mesh = false;
-  std::optional<int> mesh_trim;  // poisson_mesher's trim; default from the cloud's size
+};
+
+// The platter's frame, in millimetres: origin on the axis at the platter's top, z along the top's
+// normal (towards the cameras), x towards the first shot's camera. The mesh is made and written
+// in it.
+struct PlatterFrame {
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();        // in the cloud's frame
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // rows: x, y, z of the frame
+  float unit_mm = 1;                                       // cloud units per millimetre
+  Eigen::Vector3f to_frame(const Eigen::Vector3f& p) const {
+    return rotation * (p - origin) / unit_mm;
+  }
 };
 
 struct DenseResult {
@@ -51,16 +60,13 @@ struct DenseResult {
   cloud::CleanReport clean;
   std::optional<cloud::PlatterCut> platter;  // the cut by the turntable's geometry
   std::vector<colmap::StageTiming> stages;   // every stage, COLMAP's and the project's
+  std::optional<PlatterFrame> frame;         // when the cut found the platter's top
   std::filesystem::path cloud;               // <workspace>/cloud.ply
-  std::optional<std::filesystem::path> mesh;
   double seconds = 0;
 };
 
 // Runs the dense stage. Throws colmap::ColmapError (a COLMAP stage failed or colmap is missing)
 // or std::runtime_error (no sparse model, empty cloud, ...) with a message for the user.
 DenseResult run_dense(const DenseOptions& options, const mvs::Progress& progress);
-
-// poisson_mesher's trim for a cloud of `points` points: its default (10) empties small clouds.
-int poisson_trim_for(size_t points);
 
 }  // namespace pipeline

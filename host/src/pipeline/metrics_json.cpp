@@ -13,7 +13,6 @@ json dense_json(const DenseResult& r) {
                 {"cloud", r.cloud.string()},
                 {"total_seconds", r.seconds},
                 {"eps", r.clean.eps}};
-  if (r.mesh) dense["mesh"] = r.mesh->string();
   if (r.mvs.views) {
     dense["mvs"] = {{"views", r.mvs.views},
                     {"seconds", r.mvs.seconds},
@@ -42,7 +41,41 @@ json dense_json(const DenseResult& r) {
                         {"removed_below", p.below},
                         {"removed_outside", p.outside}};
   }
+  if (r.frame) {
+    const PlatterFrame& f = *r.frame;
+    json rows = json::array();
+    for (int i = 0; i < 3; ++i) {
+      rows.push_back({f.rotation(i, 0), f.rotation(i, 1), f.rotation(i, 2)});
+    }
+    dense["frame"] = {{"origin", {f.origin.x(), f.origin.y(), f.origin.z()}},
+                      {"rotation", rows},
+                      {"unit_mm", f.unit_mm}};
+  }
   return dense;
+}
+
+json mesh_json(const MeshResult& m) {
+  const mesh::Topology& t = m.topology;
+  return {{"units", m.units},
+          {"poisson_depth", m.depth},
+          {"point_spacing", m.spacing},
+          {"bottom_points", m.bottom_points},
+          {"holes_closed", m.holes_closed},
+          {"vertices", t.vertices},
+          {"triangles", t.triangles},
+          {"open_edges", t.open_edges},
+          {"non_manifold_edges", t.non_manifold_edges},
+          {"components", t.components},
+          {"watertight", t.watertight()},
+          {"volume", t.volume},
+          {"area", t.area},
+          {"web_triangles", m.web_triangles},
+          {"files",
+           {{"stl", m.stl.string()},
+            {"glb", m.glb.string()},
+            {"obj", m.obj.string()},
+            {"ply", m.ply.string()}}},
+          {"seconds", m.seconds}};
 }
 
 json ground_truth_json(const evaluation::GroundTruthReport& report) {
@@ -58,6 +91,7 @@ json ground_truth_json(const evaluation::GroundTruthReport& report) {
 json to_json(const ReconstructionMetrics& m) {
   json doc = evaluation::to_json(m.sparse);
   if (m.dense) doc["dense"] = dense_json(*m.dense);
+  if (m.mesh) doc["mesh"] = mesh_json(*m.mesh);
   if (m.ground_truth) doc["ground_truth"] = ground_truth_json(*m.ground_truth);
   return doc;
 }

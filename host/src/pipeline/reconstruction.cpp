@@ -154,14 +154,13 @@ std::optional<TurntableGeometry> turntable_of(const SparseStage& stage,
   return t;
 }
 
-// The dense stage on the sparse stage's workspace: cloud.ply (and mesh.ply).
+// The dense stage on the sparse stage's workspace: cloud.ply.
 DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& command,
                             std::ostream& out) {
   DenseOptions options;
   options.stereo.workspace = stage.workspace;
   options.stereo.image_dir = stage.input.image_dir;
   options.stereo.max_image_size = command.dense_image_size;
-  options.mesh = command.mesh;
   options.remove_platter = stage.input.is_scan_folder && command.remove_platter;
   if (options.remove_platter) options.turntable = turntable_of(stage, command);
   options.clean.dbscan_options.eps = command.dbscan_eps;
@@ -177,7 +176,19 @@ void print_dense(const DenseResult& dense, std::ostream& out) {
     out << fmt::format(", {} {} -> {}", step.name, step.before, step.after);
   }
   out << fmt::format(" in {:.1f} s\ncloud: {}\n", dense.seconds, dense.cloud.string());
-  if (dense.mesh) out << "mesh: " << dense.mesh->string() << '\n';
+}
+
+void print_mesh(const MeshResult& mesh, std::ostream& out) {
+  const mesh::Topology& t = mesh.topology;
+  const char* volume_units = mesh.units == "mm" ? " mm3" : "";
+  out << fmt::format(
+      "mesh ({}): {} triangles, {}, {} part{}, volume {:.0f}{} in {:.1f} s (Poisson depth {})\n"
+      "  print: {}, {}, {}; web ({} triangles): {}\n",
+      mesh.units, t.triangles,
+      t.watertight() ? "watertight" : fmt::format("{} open edges", t.open_edges), t.components,
+      t.components == 1 ? "" : "s", t.volume, volume_units, mesh.seconds, mesh.depth,
+      mesh.stl.string(), mesh.obj.string(), mesh.ply.string(), mesh.web_triangles,
+      mesh.glb.string());
 }
 
 // A simulated scan knows its object: how close the cloud came, in the platter frame.
@@ -205,7 +216,7 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
   try {
     const SparseStage stage = run_sparse_stage(command, out);
     const fs::path metrics_path = stage.workspace / "metrics.json";
-    ReconstructionMetrics metrics{stage.metrics, {}, {}};
+    ReconstructionMetrics metrics{stage.metrics, {}, {}, {}};
     out << '\n';
     evaluation::print_table(stage.metrics, out);
     out << "\nmodel: " << stage.result.model_dir.string() << "\nmetrics: " << metrics_path.string()
@@ -218,6 +229,18 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
         throw;
       }
       print_dense(*metrics.dense, out);
+      if (command.mesh) {
+        MeshOptions mesh;
+        mesh.open_bottom = command.open_bottom;
+        mesh.poisson.threads = command.threads > 0 ? command.threads : 0;
+        try {
+          metrics.mesh = run_mesh_stage(*metrics.dense, stage.workspace, mesh);
+        } catch (...) {
+          write_metrics_json(metrics, metrics_path);  // the cloud's figures are not lost
+          throw;
+        }
+        print_mesh(*metrics.mesh, out);
+      }
       metrics.ground_truth = evaluate_against_ground_truth(stage, *metrics.dense, out);
     }
     write_metrics_json(metrics, metrics_path);

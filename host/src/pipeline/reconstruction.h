@@ -33,7 +33,8 @@ struct ReconstructCommand {
   std::string colmap = "colmap";
   // The dense stage after the sparse one.
   bool dense = true;
-  bool mesh = false;           // also a Poisson mesh
+  bool mesh = true;            // the mesh stage after the dense one (--no-mesh)
+  bool open_bottom = false;    // leave the mesh's unseen underside as Poisson closes it
   bool remove_platter = true;  // cut the platter from a scan folder's cloud (--keep-platter)
   int dense_image_size = 640;  // longest side of the dense images (0: as captured)
   float dbscan_eps = 0;        // 0: automatic, from the k-distance curve

@@ -26,7 +26,7 @@ void claim_workspace(const std::filesystem::path& workspace, bool scan_default);
 
 // Removes what only the dense stage needed (the undistorted images, depth and normal maps,
 // fused.ply: the dense/ folder) and returns the bytes freed. The sparse model, masks, logs,
-// cloud.ply, mesh.ply and metrics.json stay.
+// cloud.ply, the mesh files and metrics.json stay.
 uintmax_t prune_workspace(const std::filesystem::path& workspace);
 
 }  // namespace pipeline

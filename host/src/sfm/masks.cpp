@@ -50,6 +50,13 @@ LoadedImage load_small(const fs::path& path, int working_side) {
   return loaded;
 }
 
+void write_mask(const cv::Mat& mask, const cv::Size& full_size, const fs::path& out) {
+  cv::Mat full;
+  cv::resize(mask, full, full_size, 0, 0, cv::INTER_NEAREST);
+  fs::create_directories(out.parent_path());
+  if (!cv::imwrite(out.string(), full)) throw std::runtime_error(out.string() + ": cannot write");
+}
+
 }  // namespace
 
 cv::Mat temporal_median(const std::vector<cv::Mat>& images) {
@@ -72,7 +79,8 @@ cv::Mat temporal_median(const std::vector<cv::Mat>& images) {
   return median;
 }
 
-cv::Mat object_mask(const cv::Mat& image, const cv::Mat& background, const MaskOptions& options) {
+// Per pixel, the largest difference over the channels.
+cv::Mat largest_difference(const cv::Mat& image, const cv::Mat& background) {
   if (image.size() != background.size() || image.type() != background.type()) {
     throw std::invalid_argument("object mask: image and background differ in size or type");
   }
@@ -80,8 +88,11 @@ cv::Mat object_mask(const cv::Mat& image, const cv::Mat& background, const MaskO
   cv::absdiff(image, background, difference);
   cv::Mat largest = difference.reshape(1, static_cast<int>(difference.total()));
   cv::reduce(largest, largest, 1, cv::REDUCE_MAX);
-  largest = largest.reshape(1, image.rows);
-  cv::Mat mask = largest > options.threshold;
+  return largest.reshape(1, image.rows);
+}
+
+cv::Mat object_mask(const cv::Mat& image, const cv::Mat& background, const MaskOptions& options) {
+  cv::Mat mask = largest_difference(image, background) > options.threshold;
 
   const double diagonal = std::hypot(image.cols, image.rows);
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN, ellipse_kernel(3));
@@ -93,9 +104,17 @@ cv::Mat object_mask(const cv::Mat& image, const cv::Mat& background, const MaskO
   return mask;
 }
 
+cv::Mat without_still_background(const cv::Mat& mask, const cv::Mat& image,
+                                 const cv::Mat& background, const MaskOptions& options) {
+  cv::Mat still = (largest_difference(image, background) <= options.still_threshold) & mask;
+  cv::morphologyEx(still, still, cv::MORPH_OPEN, ellipse_kernel(3));
+  remove_specks(still, static_cast<int>(options.min_still_fraction * double(image.total())) + 1);
+  return mask & ~still;
+}
+
 MaskSummary write_masks(const fs::path& image_dir, const std::vector<std::string>& names,
                         const std::optional<fs::path>& background, const fs::path& mask_dir,
-                        const MaskOptions& options) {
+                        const MaskOptions& options, const std::optional<fs::path>& dense_mask_dir) {
   std::vector<LoadedImage> images;
   for (const std::string& name : names) {
     images.push_back(load_small(image_dir / name, options.working_side));
@@ -128,11 +147,14 @@ MaskSummary write_masks(const fs::path& image_dir, const std::vector<std::string
       mask.setTo(255);
     }
     summary.mean_kept_fraction += (kept < options.min_kept_fraction ? 1.0 : kept) / names.size();
-    cv::Mat full;
-    cv::resize(mask, full, images[i].full_size, 0, 0, cv::INTER_NEAREST);
-    const fs::path out = mask_dir / (names[i] + ".png");
-    fs::create_directories(out.parent_path());
-    if (!cv::imwrite(out.string(), full)) throw std::runtime_error(out.string() + ": cannot write");
+    write_mask(mask, images[i].full_size, mask_dir / (names[i] + ".png"));
+    if (dense_mask_dir) {
+      const cv::Mat dense =
+          kept < options.min_kept_fraction
+              ? mask
+              : without_still_background(mask, images[i].small, reference, options);
+      write_mask(dense, images[i].full_size, *dense_mask_dir / (names[i] + ".png"));
+    }
   }
   return summary;
 }

@@ -42,8 +42,8 @@ void write_lines(const fs::path& path, const std::vector<std::string>& lines) {
 
 // Removes what an earlier run left in the workspace (only the names this pipeline writes).
 void clear_workspace(const fs::path& workspace) {
-  for (const char* name : {"database.db", "image-list.txt", "pairs.txt", "masks", "logs", "mapper",
-                           "incremental", "posed", "triangulated", "sparse"}) {
+  for (const char* name : {"database.db", "image-list.txt", "pairs.txt", "masks", "mvs-masks",
+                           "logs", "mapper", "incremental", "posed", "triangulated", "sparse"}) {
     fs::remove_all(workspace / name);
   }
 }
@@ -274,8 +274,8 @@ ReconstructResult reconstruct(const scanfolder::ScanInput& input,
   }
   if (options.masks) {
     say(options, "masks: " + std::to_string(names.size()) + " images");
-    result.masks =
-        write_masks(input.image_dir, names, input.background, ws / "masks", options.mask_options);
+    result.masks = write_masks(input.image_dir, names, input.background, ws / "masks",
+                               options.mask_options, ws / "mvs-masks");
     extract = concat(extract, {"--ImageReader.mask_path", (ws / "masks").string()});
   }
   colmap.run("features", "feature_extractor", extract);

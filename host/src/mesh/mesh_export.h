@@ -1,0 +1,24 @@
+// The mesh files a user takes elsewhere, written by assimp: STL (binary, for slicers), GLB
+// (binary glTF 2 with vertex colours, for the web, Blender and AR), OBJ with its MTL, PLY
+// (ASCII, with colours). Read back by assimp as well (`scanhost export`, the tests).
+#pragma once
+
+#include <filesystem>
+
+#include "cloud/point_cloud.h"
+
+namespace mesh {
+
+enum class MeshFormat { kStl, kGlb, kObj, kPly };
+
+// Writes `mesh` (millimetres, or model units) to `path`. glTF counts in metres, so a GLB is
+// written at `metres_per_unit` (0.001 for millimetres). OBJ also writes the MTL beside it.
+// Throws std::runtime_error with assimp's reason when the file cannot be written.
+void write_mesh(const cloud::TriangleMesh& mesh, MeshFormat format,
+                const std::filesystem::path& path, double metres_per_unit = 0.001);
+
+// Reads a mesh file assimp knows, triangulated, vertices at one position joined, colours kept. A
+// GLB comes back in millimetres when written by write_mesh at 0.001. Throws std::runtime_error.
+cloud::TriangleMesh read_mesh(const std::filesystem::path& path, double metres_per_unit = 0.001);
+
+}  // namespace mesh

@@ -1,0 +1,12 @@
+// Colour per vertex from the cloud the mesh was made of: the inverse-distance mean of the nearest
+// points' colours. (The colour from the best-facing, sharpest views is not done yet.)
+#pragma once
+
+#include "cloud/point_cloud.h"
+
+namespace mesh {
+
+// Sets mesh.colors from `cloud`'s `k` nearest points; leaves them empty when the cloud has none.
+void color_from_cloud(cloud::TriangleMesh& mesh, const cloud::PointCloud& cloud, size_t k = 4);
+
+}  // namespace mesh

@@ -1,0 +1,41 @@
+// The mesh stage of a reconstruction: from the cleaned cloud to the files a user prints or
+// shares. In the platter's frame, in millimetres, when the dense stage found the platter (else in
+// the model's units, said as such): screened Poisson (mesh/poisson.h), the underside closed flat
+// at the platter's top (mesh/flat_bottom.h), the largest part kept, colours from the cloud; then
+// mesh.stl, mesh.obj (+ .mtl) and mesh.ply at full detail and mesh.glb simplified for the web.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "mesh/poisson.h"
+#include "mesh/topology.h"
+#include "pipeline/dense_stage.h"
+
+namespace pipeline {
+
+struct MeshOptions {
+  bool open_bottom = false;       // no flat underside: the Poisson surface as it closes itself
+  size_t web_triangles = 200000;  // mesh.glb's at most
+  mesh::PoissonOptions poisson;
+};
+
+struct MeshResult {
+  std::string units;        // "mm" (the platter's frame) or "model units"
+  int depth = 0;            // the Poisson octree's
+  double spacing = 0;       // the cloud's point spacing, in `units`
+  mesh::Topology topology;  // of the print mesh (mesh.stl)
+  size_t web_triangles = 0;
+  size_t bottom_points = 0;  // laid under the foot
+  size_t holes_closed = 0;   // cracks in Poisson's surface, closed
+  std::filesystem::path stl, glb, obj, ply;
+  double seconds = 0;
+};
+
+// Throws std::invalid_argument (a cloud too small or without normals to mesh) or
+// std::runtime_error with a message for the user.
+MeshResult run_mesh_stage(const DenseResult& dense, const std::filesystem::path& workspace,
+                          const MeshOptions& options);
+
+}  // namespace pipeline

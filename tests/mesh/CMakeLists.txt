@@ -1,0 +1,19 @@
+# The mesh library (host/src/mesh): Poisson surfaces of shapes with known volume, the flat
+# bottom, simplification, colours, and the files read back (assimp, admesh, the Khronos glTF
+# validator).
+add_library(mesh_shapes STATIC shapes.cpp)
+target_link_libraries(mesh_shapes PUBLIC scanhost_cloud)
+add_executable(mesh_tests mesh_test.cpp)
+target_link_libraries(mesh_tests PRIVATE scanhost_mesh mesh_shapes GTest::gtest_main)
+scanner_gtest(mesh_tests unit)
+
+# admesh and the Khronos validator (node) are programs: integration.
+add_executable(mesh_export_tests export_test.cpp)
+target_link_libraries(mesh_export_tests PRIVATE scanhost_mesh mesh_shapes scanhost_util
+  GTest::gtest_main)
+target_compile_definitions(mesh_export_tests PRIVATE
+  SCANNER_GLTF_VALIDATOR="${CMAKE_BINARY_DIR}/npm/node_modules/gltf-validator"
+  SCANNER_GLB_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/validate_glb.cjs")
+scanner_gtest(mesh_export_tests integration
+  UNIT MeshFiles.EveryFormatReadsBackWithItsCountsAndColours
+       MeshFiles.GlbIsInMetresAndReadsBackInMillimetres)
