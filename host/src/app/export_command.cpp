@@ -17,13 +17,10 @@ void add_export_command(CLI::App& app, int* exit_code) {
   sub->add_option("scan", command->input, "Scan folder (or its reconstruction folder)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  const std::map<std::string, mesh::MeshFormat> formats = {{"stl", mesh::MeshFormat::kStl},
-                                                           {"glb", mesh::MeshFormat::kGlb},
-                                                           {"obj", mesh::MeshFormat::kObj},
-                                                           {"ply", mesh::MeshFormat::kPly}};
-  sub->add_option("--format", command->format, "stl, glb, obj or ply")
+  auto format = std::make_shared<std::string>();
+  sub->add_option("--format", *format, "stl, glb, obj or ply")
       ->required()
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
+      ->check(CLI::IsMember({"stl", "glb", "obj", "ply"}));
   sub->add_option("-o,--out", command->out, "The file to write")->required();
   sub->callback(
       [command, exit_code] { *exit_code = pipeline::run_export(*command, std::cout, std::cerr); });

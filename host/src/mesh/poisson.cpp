@@ -1,15 +1,56 @@
 #include "mesh/poisson.h"
 
+#include <pcl/conversions.h>
 #include <pcl/point_types.h>
 #include <pcl/surface/poisson.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "cloud/neighbors.h"
 
+#ifdef __SANITIZE_ADDRESS__
+// PCL 1.13's Poisson never frees its B-spline dot tables (BSplineData::setDotTables, once per
+// run): not ours to fix, and LeakSanitizer would fail every run that meshes.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:pcl::poisson::BSplineData\n";
+}
+#endif
+
 namespace mesh {
+namespace {
+
+// PCL's Poisson prints its marching cubes' diagnostics ("Vertex pair not in list") on stdout,
+// where scanhost's own output goes: stdout points at /dev/null while it runs.
+class QuietStdout {
+ public:
+  QuietStdout() {
+    std::fflush(stdout);
+    saved_ = ::dup(STDOUT_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDOUT_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStdout() {
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDOUT_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStdout(const QuietStdout&) = delete;
+  QuietStdout& operator=(const QuietStdout&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
 
 double point_spacing(const cloud::PointCloud& cloud, size_t sample) {
   if (cloud.size() < 2) throw std::invalid_argument("point spacing of fewer than 2 points");
@@ -64,12 +105,18 @@ PoissonResult poisson_surface(const cloud::PointCloud& cloud, const PoissonOptio
   poisson.setOutputPolygons(false);
   poisson.setThreads(options.threads);
   poisson.setInputCloud(input);
-  pcl::PointCloud<pcl::PointNormal> vertices;
-  std::vector<pcl::Vertices> polygons;
-  poisson.reconstruct(vertices, polygons);
-  if (polygons.empty()) throw std::runtime_error("Poisson returned no surface");
-  for (const pcl::PointNormal& v : vertices) result.mesh.vertices.push_back(v.getVector3fMap());
-  for (const pcl::Vertices& polygon : polygons) {
+  // Into a PolygonMesh: its vertices are a byte blob, so no Eigen-aligned buffer that PCL's
+  // library allocated is freed here, built with other alignment settings (ASan catches that).
+  pcl::PolygonMesh surface;
+  {
+    const QuietStdout quiet;
+    poisson.reconstruct(surface);
+  }
+  if (surface.polygons.empty()) throw std::runtime_error("Poisson returned no surface");
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2(surface.cloud, vertices);
+  for (const pcl::PointXYZ& v : vertices) result.mesh.vertices.push_back(v.getVector3fMap());
+  for (const pcl::Vertices& polygon : surface.polygons) {
     const pcl::Indices& v = polygon.vertices;
     for (size_t k = 2; k < v.size(); ++k) {  // triangles already; a fan for anything larger
       result.mesh.triangles.emplace_back(int(v[0]), int(v[k - 1]), int(v[k]));
