@@ -15,11 +15,7 @@
 #include "cloud/neighbors.h"
 
 #ifdef __SANITIZE_ADDRESS__
-// PCL 1.13's Poisson never frees its B-spline dot tables (BSplineData::setDotTables, once per
-// run): not ours to fix, and LeakSanitizer would fail every run that meshes.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:pcl::poisson::BSplineData\n";
-}
+#include <sanitizer/lsan_interface.h>
 #endif
 
 namespace mesh {
@@ -110,6 +106,11 @@ PoissonResult poisson_surface(const cloud::PointCloud& cloud, const PoissonOptio
   pcl::PolygonMesh surface;
   {
     const QuietStdout quiet;
+#ifdef __SANITIZE_ADDRESS__
+    // PCL 1.13's Poisson never frees its B-spline dot tables (BSplineData::setDotTables): not
+    // ours to fix, and LeakSanitizer would fail every run that meshes.
+    const __lsan::ScopedDisabler pcl_leaks;
+#endif
     poisson.reconstruct(surface);
   }
   if (surface.polygons.empty()) throw std::runtime_error("Poisson returned no surface");
