@@ -34,6 +34,11 @@ if(SCANNER_SANITIZE)
   # GCC 12's flow analysis gives false maybe-uninitialized warnings under ASan (in <regex>,
   # <functional>); the release build keeps the warning.
   add_compile_options(-Wno-maybe-uninitialized)
+  # Eigen allocates aligned buffers by hand under ASan (its glibc shortcut is off there), while
+  # Debian's PCL, built without it, frees the point buffers it is handed with free(). glibc's
+  # malloc aligns to 16 bytes, as Eigen needs without AVX: allocate as PCL does, everywhere (one
+  # file alone is not enough: the linker keeps one copy of Eigen's inline allocator).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 # The real firmware: a separate CMake project configured with the avr-gcc toolchain (below).

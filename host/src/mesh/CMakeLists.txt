@@ -13,7 +13,3 @@ target_include_directories(scanhost_mesh SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${Op
 target_link_libraries(scanhost_mesh PUBLIC scanhost_cloud
   PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc TBB::tbb assimp::assimp
           meshoptimizer::meshoptimizer)
-# Eigen allocates PCL's aligned point buffers by hand under AddressSanitizer (its glibc shortcut
-# is off there), while Debian's PCL, built without it, frees them with free(): the file that hands
-# PCL its buffers must allocate them as PCL does.
-set_source_files_properties(poisson.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
