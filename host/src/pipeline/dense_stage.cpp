@@ -72,23 +72,24 @@ bool usable(const std::optional<TurntableGeometry>& t) {
 DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   std::optional<geometry::RingFit> ring;
+  std::optional<cloud::PlatterGeometry> geometry;  // where the machine puts the platter
   Eigen::Vector3f first_camera = Eigen::Vector3f::Zero();
   mvs::StereoOptions stereo_options = o.stereo;
   if (o.remove_platter) {
     const colmap::Model model = colmap::read_binary_model(o.stereo.workspace / "sparse");
     ring = camera_ring(model);
+    if (ring && usable(o.turntable)) geometry = platter_geometry(*ring, *o.turntable);
     if (!model.images.empty()) first_camera = model.images.begin()->second.center().cast<float>();
-    if (ring && usable(o.turntable) && o.platter_region) {
+    if (geometry && o.platter_region) {
       std::vector<Eigen::Vector3f> points;
       for (const auto& [id, point] : model.points) points.push_back(point.xyz.cast<float>());
       std::string why;
       stereo_options.mvs.platter =
-          mvs::platter_region(points, platter_geometry(*ring, *o.turntable), o.platter_at,
-                              o.platter_region_options, &why);
+          mvs::platter_region(points, *geometry, o.platter_at, o.platter_region_options, &why);
       if (progress) {
         char line[200];
         const auto& region = stereo_options.mvs.platter;
-        const double mm = 1 / platter_geometry(*ring, *o.turntable).unit_mm;
+        const double mm = 1 / geometry->unit_mm;
         if (region) {
           std::snprintf(line, sizeof line,
                         "mvs: the working volume is %.0f mm across and %.0f mm high; pixels that "
@@ -115,13 +116,13 @@ DenseResult run_dense(const DenseOptions& o, const mvs::Progress& progress) {
     if (!ring) return cloud::clean(stereo.cloud, o.clean, &result.clean);
     platter.emplace();
     std::string why = "no turntable geometry";
-    if (usable(o.turntable)) {
+    if (geometry) {
       cloud::PlatterCut cut;
-      cloud::PointCloud rest = cloud::remove_platter_at(
-          stereo.cloud, platter_geometry(*ring, *o.turntable), o.platter_at, &cut, &*platter);
+      cloud::PointCloud rest =
+          cloud::remove_platter_at(stereo.cloud, *geometry, o.platter_at, &cut, &*platter);
       if (cut.refined) {
         result.platter = cut;
-        result.frame = platter_frame(platter_geometry(*ring, *o.turntable), cut, first_camera);
+        result.frame = platter_frame(*geometry, cut, first_camera);
         return cloud::clean(rest, o.clean, &result.clean);
       }
       why = platter->detail + " (check the profile's [camera] distance_mm and height_mm)";
