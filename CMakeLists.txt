@@ -34,6 +34,9 @@ if(SCANNER_SANITIZE)
   # GCC 12's flow analysis gives false maybe-uninitialized warnings under ASan (in <regex>,
   # <functional>); the release build keeps the warning.
   add_compile_options(-Wno-maybe-uninitialized)
+  # Line tables are all a sanitizer's report needs (file:line per frame); full debug info made
+  # the Ceres and Eigen files compile a third slower and the objects five times larger.
+  add_compile_options(-g1)
   # Eigen allocates aligned buffers by hand under ASan (its glibc shortcut is off there), while
   # Debian's PCL, built without it, frees the point buffers it is handed with free(). glibc's
   # malloc aligns to 16 bytes, as Eigen needs without AVX: allocate as PCL does, everywhere (one

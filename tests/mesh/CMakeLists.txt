@@ -17,3 +17,8 @@ target_compile_definitions(mesh_export_tests PRIVATE
 scanner_gtest(mesh_export_tests integration
   UNIT MeshFiles.EveryFormatReadsBackWithItsCountsAndColours
        MeshFiles.GlbIsInMetresAndReadsBackInMillimetres)
+
+# `scanhost export`'s command line: each --format name writes that format.
+add_executable(mesh_export_command_tests export_command_test.cpp)
+target_link_libraries(mesh_export_command_tests PRIVATE scanhost_app mesh_shapes GTest::gtest_main)
+scanner_gtest(mesh_export_command_tests unit)
