@@ -13,17 +13,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "cloud/ply.h"
 #include "colmap/model.h"
+#include "evaluation/cloud_accuracy.h"
 #include "evaluation/ground_truth_accuracy.h"
 #include "mesh/mesh_export.h"
 #include "mesh/topology.h"
+#include "mesh/visual_hull.h"
 #include "pipeline/reconstruction.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
+#include "true_hull.h"
 
 namespace {
 
@@ -84,6 +89,8 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   EXPECT_EQ(mesh["units"], "mm");
   EXPECT_TRUE(mesh["watertight"].get<bool>()) << mesh.dump();
   EXPECT_EQ(mesh["components"].get<int>(), 1) << mesh.dump();
+  EXPECT_EQ(mesh["hull_views"].get<int>(), kShots) << "every view's dense mask judged the hull";
+  EXPECT_FALSE(mesh["trim_undone"].get<bool>()) << mesh.dump();
   const cloud::TriangleMesh print = ::mesh::read_mesh(mesh["files"]["stl"].get<std::string>());
   const ::mesh::Topology closed = ::mesh::topology(print);
   EXPECT_TRUE(closed.watertight()) << "the STL as written";
@@ -108,16 +115,24 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
       evaluation::sample_surface(in_truth, 100000, 7), scan_truth->mesh);
   const double true_volume =
       ::mesh::topology(::mesh::with_holes_closed(scan_truth->mesh, nullptr)).volume;
+  const double hausdorff95 = evaluation::symmetric_hausdorff(in_truth, scan_truth->mesh, 0.95);
   std::cout << "mesh: F " << surface.fscore << " (precision " << surface.precision << ", recall "
-            << surface.recall << "), p90 " << surface.accuracy_p90 / surface.diagonal
+            << surface.recall << "), Hausdorff 95th percentile " << hausdorff95 / surface.diagonal
             << " of the diagonal, volume " << closed.volume << " mm3 against " << true_volume
             << "\n";
+  // No vertex outside the true visual hull (the true mesh drawn in each true camera), beyond the
+  // margin the stage's own hull allows its masks: 1 % of the image's diagonal, in two views.
+  const ::mesh::HullOptions hull;
+  const std::vector<bool> outside = dense_test::outside_true_hull(
+      in_truth.vertices, scan, int(std::lround(hull.margin_fraction * std::hypot(640.0, 480.0))),
+      hull.min_views);
+  EXPECT_EQ(std::count(outside.begin(), outside.end(), true), 0);
   // The bounds: F-score >= 0.9 at 1 % of the diagonal, the volume within 3 % (of the true
-  // mesh's with its holes closed: the Stanford bunny's base is open), and the mesh's 90th
-  // percentile distance to the truth within 2 % of the diagonal. Measured: F 0.951, 0.85 %, 0.66 %.
+  // mesh's with its holes closed: the Stanford bunny's base is open), the symmetric Hausdorff
+  // distance's 95th percentile within 2 % of the diagonal.
   EXPECT_GE(surface.fscore, 0.9);
   EXPECT_NEAR(closed.volume, true_volume, 0.03 * true_volume);
-  EXPECT_LE(surface.accuracy_p90, 0.02 * surface.diagonal);
+  EXPECT_LE(hausdorff95, 0.02 * surface.diagonal);
 }
 
 TEST(DenseBunny, AQuickUncalibratedScanLeavesNoPlatter) {

@@ -147,6 +147,25 @@ TEST(CloudAccuracy, HalfCoveredSphereIsHalfComplete) {
   EXPECT_NEAR(half.tau, 0.01 * half.diagonal, 1e-12);  // τ defaults to 1 % of the diagonal
 }
 
+// Two concentric spheres 2 apart are 2 apart both ways; a far part in one of them (14 % of its
+// area, beyond the 5 % a 95th percentile forgives) counts though the other direction sees nothing.
+TEST(SymmetricHausdorff, IsTheLargerDirectionsQuantile) {
+  const cloud::TriangleMesh inner = icosphere(4, 50), outer = icosphere(4, 52);
+  EXPECT_NEAR(evaluation::symmetric_hausdorff(inner, outer, 0.95, 20000), 2, 0.1);
+  cloud::TriangleMesh with_far_part = inner;
+  const cloud::TriangleMesh part = icosphere(3, 20);
+  const int base = static_cast<int>(with_far_part.vertices.size());
+  for (const Eigen::Vector3f& v : part.vertices) {
+    with_far_part.vertices.push_back(v + Eigen::Vector3f(200, 0, 0));
+  }
+  for (const Eigen::Vector3i& t : part.triangles) {
+    with_far_part.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  }
+  EXPECT_GT(evaluation::symmetric_hausdorff(inner, with_far_part, 0.95, 20000), 100);
+  EXPECT_GT(evaluation::symmetric_hausdorff(with_far_part, inner, 0.95, 20000), 100);
+  EXPECT_LT(evaluation::symmetric_hausdorff(inner, with_far_part, 0.8, 20000), 1);
+}
+
 TEST(CloudAccuracy, BadInputsThrow) {
   const cloud::TriangleMesh mesh = icosphere(1, 1);
   EXPECT_THROW(measure_accuracy({}, mesh), std::invalid_argument);

@@ -1,10 +1,11 @@
 # The mesh library (host/src/mesh): Poisson surfaces of shapes with known volume, the flat
-# bottom, simplification, colours, and the files read back (assimp, admesh, the Khronos glTF
-# validator).
+# bottom, the trims (the cloud's support, the visual hull), simplification, colours, and the
+# files read back (assimp, admesh, the Khronos glTF validator).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 add_library(mesh_shapes STATIC shapes.cpp)
 target_link_libraries(mesh_shapes PUBLIC scanhost_cloud)
-add_executable(mesh_tests mesh_test.cpp)
-target_link_libraries(mesh_tests PRIVATE scanhost_mesh mesh_shapes GTest::gtest_main)
+add_executable(mesh_tests mesh_test.cpp trim_test.cpp)
+target_link_libraries(mesh_tests PRIVATE scanhost_mesh mesh_shapes opencv_imgproc GTest::gtest_main)
 scanner_gtest(mesh_tests unit)
 
 # admesh and the Khronos validator (node) are programs: integration.

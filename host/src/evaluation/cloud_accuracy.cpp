@@ -63,7 +63,24 @@ double quantile(std::vector<double> values, double q) {
   return values[k];
 }
 
+// The quantile `q` of the distances from `from`'s samples to `to`'s surface.
+double directed_quantile(const cloud::TriangleMesh& from, const cloud::TriangleMesh& to, double q,
+                         size_t samples, uint32_t seed) {
+  const std::vector<Eigen::Vector3f> points = sample_surface(from, samples, seed);
+  const MeshDistance to_mesh(to);
+  std::vector<double> distances(points.size());
+  tbb::parallel_for(size_t{0}, points.size(),
+                    [&](size_t i) { distances[i] = to_mesh.distance(points[i]); });
+  return quantile(distances, q);
+}
+
 }  // namespace
+
+double symmetric_hausdorff(const cloud::TriangleMesh& a, const cloud::TriangleMesh& b, double q,
+                           size_t samples, uint32_t seed) {
+  return std::max(directed_quantile(a, b, q, samples, seed),
+                  directed_quantile(b, a, q, samples, seed));
+}
 
 CloudAccuracy measure_accuracy(const std::vector<Eigen::Vector3f>& points,
                                const cloud::TriangleMesh& mesh, const AccuracyOptions& options) {

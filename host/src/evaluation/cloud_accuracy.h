@@ -49,6 +49,12 @@ CloudAccuracy measure_accuracy(const std::vector<Eigen::Vector3f>& points,
                                const cloud::TriangleMesh& mesh,
                                const AccuracyOptions& options = {});
 
+// The symmetric Hausdorff distance at quantile `q` (0.95: its 95th percentile) between two
+// meshes in one frame: `samples` area-uniform points of each measured exactly to the other's
+// surface, the larger of the two quantiles. Throws std::invalid_argument as sample_surface.
+double symmetric_hausdorff(const cloud::TriangleMesh& a, const cloud::TriangleMesh& b, double q,
+                           size_t samples = 100000, uint32_t seed = 1);
+
 nlohmann::json to_json(const CloudAccuracy& accuracy);
 void print_accuracy(const CloudAccuracy& accuracy, std::ostream& out);
 

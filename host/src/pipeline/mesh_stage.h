@@ -1,8 +1,10 @@
 // The mesh stage of a reconstruction: from the cleaned cloud to the files a user prints or
 // shares. In the platter's frame, in millimetres, when the dense stage found the platter (else in
-// the model's units, said as such): screened Poisson (mesh/poisson.h), the underside closed flat
-// at the platter's top (mesh/flat_bottom.h), the largest part kept, colours from the cloud; then
-// mesh.stl, mesh.obj (+ .mtl) and mesh.ply at full detail and mesh.glb simplified for the web.
+// the model's units, said as such): screened Poisson (mesh/poisson.h), trimmed where no point
+// holds it and outside the visual hull of the dense masks (mesh/trim.h, mesh/visual_hull.h), the
+// underside closed flat at the platter's top (mesh/flat_bottom.h), the largest part kept and its
+// holes closed, colours from the cloud; then mesh.stl, mesh.obj (+ .mtl) and mesh.ply at full
+// detail and mesh.glb simplified for the web.
 #pragma once
 
 #include <filesystem>
@@ -11,6 +13,7 @@
 
 #include "mesh/poisson.h"
 #include "mesh/topology.h"
+#include "mesh/visual_hull.h"
 #include "pipeline/dense_stage.h"
 
 namespace pipeline {
@@ -19,6 +22,12 @@ struct MeshOptions {
   bool open_bottom = false;       // no flat underside: the Poisson surface as it closes itself
   size_t web_triangles = 200000;  // mesh.glb's at most
   mesh::PoissonOptions poisson;
+  // Poisson's surface is cut where no point of the cloud lies within this many point spacings,
+  // and where the views see it outside their masks; the cut is closed again (or undone when it
+  // cannot be).
+  bool trim = true;
+  double unsupported_spacings = 8;
+  mesh::HullOptions hull;
 };
 
 struct MeshResult {
@@ -27,14 +36,19 @@ struct MeshResult {
   double spacing = 0;       // the cloud's point spacing, in `units`
   mesh::Topology topology;  // of the print mesh (mesh.stl)
   size_t web_triangles = 0;
-  size_t bottom_points = 0;  // laid under the foot
-  size_t holes_closed = 0;   // cracks in Poisson's surface, closed
+  size_t bottom_points = 0;          // laid under the foot
+  size_t unsupported_vertices = 0;   // trimmed: no point near
+  size_t hull_views = 0;             // views with a mask that judged the visual hull
+  size_t outside_hull_vertices = 0;  // trimmed: outside it
+  bool trim_undone = false;          // the trim left the surface open: the untrimmed one kept
+  size_t holes_closed = 0;           // cracks in Poisson's surface and the trims, closed
   std::filesystem::path stl, glb, obj, ply;
   double seconds = 0;
 };
 
-// Throws std::invalid_argument (a cloud too small or without normals to mesh) or
-// std::runtime_error with a message for the user.
+// The visual hull's views come from <workspace>/dense (its undistorted sparse model and masks/);
+// without them the mesh is trimmed by the cloud alone. Throws std::invalid_argument (a cloud too
+// small or without normals to mesh) or std::runtime_error with a message for the user.
 MeshResult run_mesh_stage(const DenseResult& dense, const std::filesystem::path& workspace,
                           const MeshOptions& options);
 

@@ -183,12 +183,15 @@ void print_mesh(const MeshResult& mesh, std::ostream& out) {
   const char* volume_units = mesh.units == "mm" ? " mm3" : "";
   out << fmt::format(
       "mesh ({}): {} triangles, {}, {} part{}, volume {:.0f}{} in {:.1f} s (Poisson depth {})\n"
+      "  trimmed{}: {} vertices far from the cloud, {} outside the visual hull of {} views; {} "
+      "holes closed\n"
       "  print: {}, {}, {}; web ({} triangles): {}\n",
       mesh.units, t.triangles,
       t.watertight() ? "watertight" : fmt::format("{} open edges", t.open_edges), t.components,
       t.components == 1 ? "" : "s", t.volume, volume_units, mesh.seconds, mesh.depth,
-      mesh.stl.string(), mesh.obj.string(), mesh.ply.string(), mesh.web_triangles,
-      mesh.glb.string());
+      mesh.trim_undone ? " (undone: it left the surface open)" : "", mesh.unsupported_vertices,
+      mesh.outside_hull_vertices, mesh.hull_views, mesh.holes_closed, mesh.stl.string(),
+      mesh.obj.string(), mesh.ply.string(), mesh.web_triangles, mesh.glb.string());
 }
 
 // A simulated scan knows its object: how close the cloud came, in the platter frame.
