@@ -91,6 +91,8 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   EXPECT_EQ(mesh["components"].get<int>(), 1) << mesh.dump();
   EXPECT_EQ(mesh["hull_views"].get<int>(), kShots) << "every view's dense mask judged the hull";
   EXPECT_FALSE(mesh["trim_undone"].get<bool>()) << mesh.dump();
+  // Coloured from the photographs but for the underside, which no view sees.
+  EXPECT_GT(mesh["colored_from_views"].get<double>(), 0.8 * mesh["vertices"].get<double>());
   const cloud::TriangleMesh print = ::mesh::read_mesh(mesh["files"]["stl"].get<std::string>());
   const ::mesh::Topology closed = ::mesh::topology(print);
   EXPECT_TRUE(closed.watertight()) << "the STL as written";

@@ -1,5 +1,6 @@
 // Colour per vertex from the cloud the mesh was made of: the inverse-distance mean of the nearest
-// points' colours. (The colour from the best-facing, sharpest views is not done yet.)
+// points' colours: for what no photograph shows well (view_colors.h colours the rest), and for a
+// mesh without its views.
 #pragma once
 
 #include "cloud/point_cloud.h"

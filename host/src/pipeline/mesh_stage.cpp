@@ -12,6 +12,7 @@
 #include "mesh/simplify.h"
 #include "mesh/trim.h"
 #include "mesh/vertex_colors.h"
+#include "mesh/view_colors.h"
 
 namespace pipeline {
 namespace fs = std::filesystem;
@@ -25,15 +26,22 @@ cloud::PointCloud in_frame(const cloud::PointCloud& cloud, const PlatterFrame& f
   return out;
 }
 
-// The dense workspace's views as the visual hull needs them: each undistorted (pinhole) camera's
-// projection from the mesh's frame, and its undistorted dense mask (image_undistorter wrote it
-// under the image's own name, so maybe as a JPEG: thresholded at half). None without masks.
-std::vector<mesh::HullView> hull_views(const fs::path& dense,
-                                       const std::optional<PlatterFrame>& frame) {
-  std::vector<mesh::HullView> views;
-  if (!fs::is_directory(dense / "masks") || !colmap::has_binary_model(dense / "sparse")) {
+// The dense workspace's views: each undistorted (pinhole) camera's projection from the mesh's
+// frame, its undistorted image, and its dense mask when the workspace has masks/
+// (image_undistorter wrote it under the image's own name, so maybe as a JPEG: thresholded at
+// half). None without images.
+struct DenseView {
+  Eigen::Matrix<double, 3, 4> projection;
+  cv::Mat image, mask;
+};
+
+std::vector<DenseView> dense_views(const fs::path& dense,
+                                   const std::optional<PlatterFrame>& frame) {
+  std::vector<DenseView> views;
+  if (!fs::is_directory(dense / "images") || !colmap::has_binary_model(dense / "sparse")) {
     return views;
   }
+  const bool masks = fs::is_directory(dense / "masks");
   Eigen::Matrix4d to_model = Eigen::Matrix4d::Identity();
   if (frame) {
     to_model.topLeftCorner<3, 3>() =
@@ -42,18 +50,26 @@ std::vector<mesh::HullView> hull_views(const fs::path& dense,
   }
   const colmap::Model model = colmap::read_binary_model(dense / "sparse");
   for (const auto& [id, image] : model.images) {
-    const fs::path path = dense / "masks" / image.name;
-    const cv::Mat mask = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+    DenseView view;
+    const fs::path photo = dense / "images" / image.name, mask = dense / "masks" / image.name;
+    view.image = cv::imread(photo.string(), cv::IMREAD_COLOR);
+    if (masks) {
+      view.mask = cv::imread(mask.string(), cv::IMREAD_GRAYSCALE);
+      if (!view.mask.empty()) view.mask = view.mask > 127;
+    }
     const colmap::Camera& camera = model.cameras.at(image.camera_id);
-    if (mask.empty() || camera.model != colmap::CameraModel::kPinhole ||
-        uint64_t(mask.cols) != camera.width || uint64_t(mask.rows) != camera.height) {
-      throw std::runtime_error(path.string() + ": missing, or not the size of its pinhole camera");
+    const cv::Size size(int(camera.width), int(camera.height));
+    if (view.image.size() != size || (masks && view.mask.size() != size) ||
+        camera.model != colmap::CameraModel::kPinhole) {
+      throw std::runtime_error(photo.string() + (masks ? " or " + mask.string() : "") +
+                               ": missing, or not the size of its pinhole camera");
     }
     Eigen::Matrix3d k;
     k << camera.params[0], 0, camera.params[2], 0, camera.params[1], camera.params[3], 0, 0, 1;
     Eigen::Matrix<double, 3, 4> pose;
     pose << image.rotation.toRotationMatrix(), image.translation;
-    views.push_back({k * pose * to_model, mask > 127});
+    view.projection = k * pose * to_model;
+    views.push_back(view);
   }
   return views;
 }
@@ -81,6 +97,7 @@ MeshResult run_mesh_stage(const DenseResult& dense, const fs::path& workspace,
   mesh::PoissonResult surface = mesh::poisson_surface(oriented, options.poisson);
   result.depth = surface.depth;
   result.spacing = surface.spacing;
+  const std::vector<DenseView> views = dense_views(workspace / "dense", dense.frame);
   const cloud::TriangleMesh untrimmed = mesh::welded(surface.mesh);
   cloud::TriangleMesh print =
       mesh::with_holes_closed(mesh::largest_component(untrimmed), &result.holes_closed);
@@ -88,10 +105,13 @@ MeshResult run_mesh_stage(const DenseResult& dense, const fs::path& workspace,
     std::vector<bool> cut = mesh::unsupported_vertices(
         untrimmed, oriented.points, options.unsupported_spacings * surface.spacing);
     result.unsupported_vertices = size_t(std::count(cut.begin(), cut.end(), true));
-    const std::vector<mesh::HullView> views = hull_views(workspace / "dense", dense.frame);
-    result.hull_views = views.size();
+    std::vector<mesh::HullView> hull;
+    for (const DenseView& view : views) {
+      if (!view.mask.empty()) hull.push_back({view.projection, view.mask});
+    }
+    result.hull_views = hull.size();
     const std::vector<bool> outside =
-        mesh::outside_visual_hull(untrimmed.vertices, views, options.hull);
+        mesh::outside_visual_hull(untrimmed.vertices, hull, options.hull);
     result.outside_hull_vertices = size_t(std::count(outside.begin(), outside.end(), true));
     for (size_t i = 0; i < cut.size(); ++i) cut[i] = cut[i] || outside[i];
     size_t holes = 0;
@@ -108,6 +128,11 @@ MeshResult run_mesh_stage(const DenseResult& dense, const fs::path& workspace,
   }
   if (dense.frame && !options.open_bottom) mesh::flatten_below_top(print);
   mesh::color_from_cloud(print, points);
+  if (options.colors_from_views) {
+    std::vector<mesh::ColorView> photos;
+    for (const DenseView& view : views) photos.push_back({view.projection, view.image});
+    result.colored_from_views = mesh::color_from_views(print, photos);
+  }
   result.topology = mesh::topology(print);
 
   const double metres = dense.frame ? 0.001 : 1.0;

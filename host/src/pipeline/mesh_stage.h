@@ -3,8 +3,9 @@
 // the model's units, said as such): screened Poisson (mesh/poisson.h), trimmed where no point
 // holds it and outside the visual hull of the dense masks (mesh/trim.h, mesh/visual_hull.h), the
 // underside closed flat at the platter's top (mesh/flat_bottom.h), the largest part kept and its
-// holes closed, colours from the cloud; then mesh.stl, mesh.obj (+ .mtl) and mesh.ply at full
-// detail and mesh.glb simplified for the web.
+// holes closed, colours from the best views (mesh/view_colors.h; the cloud's where none sees
+// it); then mesh.stl, mesh.obj (+ .mtl) and mesh.ply at full detail and mesh.glb simplified for
+// the web.
 #pragma once
 
 #include <filesystem>
@@ -28,6 +29,7 @@ struct MeshOptions {
   bool trim = true;
   double unsupported_spacings = 8;
   mesh::HullOptions hull;
+  bool colors_from_views = true;  // else the cloud's colours alone
 };
 
 struct MeshResult {
@@ -41,14 +43,17 @@ struct MeshResult {
   size_t hull_views = 0;             // views with a mask that judged the visual hull
   size_t outside_hull_vertices = 0;  // trimmed: outside it
   bool trim_undone = false;          // the trim left the surface open: the untrimmed one kept
+  size_t colored_from_views = 0;     // vertices whose colour came from the photographs
   size_t holes_closed = 0;           // cracks in Poisson's surface and the trims, closed
   std::filesystem::path stl, glb, obj, ply;
   double seconds = 0;
 };
 
-// The visual hull's views come from <workspace>/dense (its undistorted sparse model and masks/);
-// without them the mesh is trimmed by the cloud alone. Throws std::invalid_argument (a cloud too
-// small or without normals to mesh) or std::runtime_error with a message for the user.
+// The views come from <workspace>/dense: its undistorted sparse model and images/ (colours), and
+// masks/ (the visual hull; without them the mesh is trimmed by the cloud alone). Without images
+// the colours are the cloud's. Throws
+// std::invalid_argument (a cloud too small or without normals to mesh) or std::runtime_error with a
+// message for the user.
 MeshResult run_mesh_stage(const DenseResult& dense, const std::filesystem::path& workspace,
                           const MeshOptions& options);
 

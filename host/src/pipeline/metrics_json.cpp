@@ -64,6 +64,7 @@ json mesh_json(const MeshResult& m) {
           {"hull_views", m.hull_views},
           {"outside_hull_vertices", m.outside_hull_vertices},
           {"trim_undone", m.trim_undone},
+          {"colored_from_views", m.colored_from_views},
           {"holes_closed", m.holes_closed},
           {"vertices", t.vertices},
           {"triangles", t.triangles},
