@@ -22,6 +22,11 @@ add_compile_definitions(SCANNER_DATA_DIR="${SCANNER_DATA_DIR}"
 # GoogleTest executables register with scanner_gtest() below; a test added with add_test gets its
 # label with set_tests_properties(<name> PROPERTIES LABELS <label>).
 set(SCANNER_TEST_LABELS unit integration e2e)
+# CTest starts the costliest tests first (on a fresh clone it has no timings of its own): the
+# minutes-long e2e runs begin at once, beside the rest, instead of last, alone on one core.
+set(SCANNER_TEST_COST_unit 0)
+set(SCANNER_TEST_COST_integration 10)
+set(SCANNER_TEST_COST_e2e 1000)
 
 # scanner_gtest(<target> <label> [UNIT|INTEGRATION|E2E <gtest pattern>...]...
 #               [PROPERTIES <name> <value>...] [other gtest_discover_tests arguments])
@@ -72,7 +77,7 @@ function(scanner_gtest target label)
     endif()
     list(JOIN arg_${keyword} ":" filter)
     gtest_discover_tests(${target} ${common} TEST_FILTER ${filter}
-      PROPERTIES ${arg_PROPERTIES} LABELS ${other})
+      PROPERTIES ${arg_PROPERTIES} LABELS ${other} COST ${SCANNER_TEST_COST_${other}})
     foreach(pattern IN LISTS arg_${keyword})
       set_property(GLOBAL APPEND PROPERTY SCANNER_LABEL_EXCEPTIONS
         "${other} ${arg_TEST_PREFIX}${pattern}${arg_TEST_SUFFIX}")
@@ -84,7 +89,8 @@ function(scanner_gtest target label)
     list(JOIN excepted ":" joined)
     set(rest TEST_FILTER -${joined})
   endif()
-  gtest_discover_tests(${target} ${common} ${rest} PROPERTIES ${arg_PROPERTIES} LABELS ${label})
+  gtest_discover_tests(${target} ${common} ${rest}
+    PROPERTIES ${arg_PROPERTIES} LABELS ${label} COST ${SCANNER_TEST_COST_${label}})
 endfunction()
 
 add_executable(protocol_tests

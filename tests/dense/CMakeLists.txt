@@ -31,7 +31,7 @@ scanner_gtest(dense_pipeline_tests e2e
 # The issue's F-score test on the simulator's bunny; needs the simulator's renderer.
 if(TARGET scanhost_sim_camera)
   add_executable(dense_bunny_tests bunny_scan_test.cpp platter_cut_test.cpp platter_cut_ci.cpp
-    true_hull.cpp ../sfm/sim_scan_writer.cpp)
+    mesh_truth.cpp mesh_shapes_test.cpp ../sfm/sim_scan_writer.cpp)
   target_include_directories(dense_bunny_tests PRIVATE ../sfm)
   target_link_libraries(dense_bunny_tests PRIVATE scanhost_pipeline scanhost_sim_camera
     GTest::gtest_main)

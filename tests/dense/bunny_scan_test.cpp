@@ -25,10 +25,10 @@
 #include "mesh/mesh_export.h"
 #include "mesh/topology.h"
 #include "mesh/visual_hull.h"
+#include "mesh_truth.h"
 #include "pipeline/reconstruction.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
-#include "true_hull.h"
 
 namespace {
 
@@ -96,23 +96,9 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   const cloud::TriangleMesh print = ::mesh::read_mesh(mesh["files"]["stl"].get<std::string>());
   const ::mesh::Topology closed = ::mesh::topology(print);
   EXPECT_TRUE(closed.watertight()) << "the STL as written";
-  const nlohmann::json& frame = metrics["dense"]["frame"];
-  Eigen::Matrix3f rotation;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) rotation(i, j) = frame["rotation"][i][j].get<float>();
-  }
-  const Eigen::Vector3f origin(frame["origin"][0].get<float>(), frame["origin"][1].get<float>(),
-                               frame["origin"][2].get<float>());
-  const float unit = frame["unit_mm"].get<float>();
   const auto scan_truth = evaluation::read_scan_ground_truth(scan);
   ASSERT_TRUE(scan_truth);
-  const evaluation::GroundTruthFit fit = evaluation::fit_to_ground_truth(
-      colmap::read_binary_model(scan / "reconstruction" / "sparse"), *scan_truth);
-  cloud::TriangleMesh in_truth = print;
-  for (Eigen::Vector3f& v : in_truth.vertices) {
-    const Eigen::Vector3f model = rotation.transpose() * v * unit + origin;
-    v = fit.alignment.apply(model.cast<double>()).cast<float>();
-  }
+  const cloud::TriangleMesh in_truth = dense_test::mesh_in_truth_frame(scan);
   const evaluation::CloudAccuracy surface = evaluation::measure_accuracy(
       evaluation::sample_surface(in_truth, 100000, 7), scan_truth->mesh);
   const double true_volume =

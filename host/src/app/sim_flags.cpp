@@ -66,8 +66,8 @@ void add_simulator_flags(CLI::App& command, SimulatorFlags& flags, const std::st
       ->group(group);
   command
       .add_option(name("object"), flags.objects,
-                  "Objects on the platter: bunny (default), vase, box, plain (low texture)")
-      ->check(CLI::IsMember({"bunny", "vase", "box", "plain"}))
+                  "Objects on the platter: bunny (default), vase, box, ball, plain (low texture)")
+      ->check(CLI::IsMember({"bunny", "vase", "box", "ball", "plain"}))
       ->group(group);
   command
       .add_option(name("bunny"), flags.bunny,

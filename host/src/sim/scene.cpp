@@ -57,8 +57,9 @@ ObjectKind parse_object_kind(const std::string& name) {
   if (name == "bunny") return ObjectKind::kBunny;
   if (name == "vase") return ObjectKind::kVase;
   if (name == "box") return ObjectKind::kBox;
+  if (name == "ball") return ObjectKind::kBall;
   if (name == "plain") return ObjectKind::kPlain;
-  throw std::invalid_argument("unknown object '" + name + "' (bunny, vase, box or plain)");
+  throw std::invalid_argument("unknown object '" + name + "' (bunny, vase, box, ball or plain)");
 }
 
 namespace {
@@ -110,6 +111,9 @@ Scene build_scene(const SceneOptions& o) {
         break;
       case ObjectKind::kBox:
         mesh = make_box(Eigen::Vector3f(80, 60, 70));
+        break;
+      case ObjectKind::kBall:
+        mesh = make_ball(40, 8);
         break;
       case ObjectKind::kPlain:
         mesh = make_egg();

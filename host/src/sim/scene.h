@@ -62,9 +62,10 @@ struct Scene {
 };
 
 // Built-in objects.
-enum class ObjectKind { kBunny, kVase, kBox, kPlain };
+enum class ObjectKind { kBunny, kVase, kBox, kBall, kPlain };
 
-// Parses "bunny", "vase", "box", "plain"; throws std::invalid_argument naming the choices.
+// Parses "bunny", "vase", "box", "ball", "plain"; throws std::invalid_argument naming the
+// choices.
 ObjectKind parse_object_kind(const std::string& name);
 
 struct PlacedObject {

@@ -115,6 +115,20 @@ Mesh make_vase() {
   return make_revolution(profile, 96, true);
 }
 
+Mesh make_ball(float radius_mm, float cut_mm) {
+  // From the cut (z = 0) over the ball to its top pole: the centre is radius - cut above the cut.
+  const float centre = radius_mm - cut_mm;
+  const float start = std::acos(-centre / radius_mm);
+  std::vector<std::pair<float, float>> profile;
+  for (int k = 0; k <= 64; ++k) {
+    const float polar = start * (1 - float(k) / 64);
+    profile.emplace_back(radius_mm * std::sin(polar), centre + radius_mm * std::cos(polar));
+  }
+  profile.front().second = 0;
+  profile.back().first = 0;
+  return make_revolution(profile, 96, true);
+}
+
 Mesh make_egg() {
   std::vector<std::pair<float, float>> profile;
   for (int k = 0; k <= 48; ++k) {

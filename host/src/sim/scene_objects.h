@@ -22,6 +22,9 @@ Mesh make_vase();
 // A box of the given size.
 Mesh make_box(const Eigen::Vector3f& size_mm);
 
+// A ball of `radius_mm` with a cap `cut_mm` high cut off flat, so that it stands on the cut.
+Mesh make_ball(float radius_mm, float cut_mm);
+
 // A smooth egg 100 mm tall (meant for the low-texture material).
 Mesh make_egg();
 

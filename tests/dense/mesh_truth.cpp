@@ -1,11 +1,14 @@
-#include "true_hull.h"
+#include "mesh_truth.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
+#include "colmap/model.h"
 #include "evaluation/ground_truth_accuracy.h"
+#include "mesh/mesh_export.h"
 #include "mesh/visual_hull.h"
 #include "scanfolder/ground_truth_files.h"
 
@@ -43,6 +46,31 @@ mesh::HullView true_view(const nlohmann::json& record, const cloud::TriangleMesh
 }
 
 }  // namespace
+
+cloud::TriangleMesh mesh_in_truth_frame(const fs::path& scan) {
+  const fs::path workspace = scan / "reconstruction";
+  const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(workspace / "metrics.json"));
+  const auto truth = evaluation::read_scan_ground_truth(scan);
+  if (!truth || !metrics.contains("mesh") || !metrics["dense"].contains("frame")) {
+    throw std::runtime_error(scan.string() + ": no mesh, no platter frame or no ground truth");
+  }
+  const nlohmann::json& frame = metrics["dense"]["frame"];
+  Eigen::Matrix3f rotation;
+  Eigen::Vector3f origin;
+  for (int i = 0; i < 3; ++i) {
+    origin[i] = frame["origin"][i].get<float>();
+    for (int j = 0; j < 3; ++j) rotation(i, j) = frame["rotation"][i][j].get<float>();
+  }
+  const float unit = frame["unit_mm"].get<float>();
+  const evaluation::GroundTruthFit fit =
+      evaluation::fit_to_ground_truth(colmap::read_binary_model(workspace / "sparse"), *truth);
+  cloud::TriangleMesh mesh = mesh::read_mesh(metrics["mesh"]["files"]["stl"].get<std::string>());
+  for (Eigen::Vector3f& v : mesh.vertices) {
+    const Eigen::Vector3f model = rotation.transpose() * v * unit + origin;
+    v = fit.alignment.apply(model.cast<double>()).cast<float>();
+  }
+  return mesh;
+}
 
 std::vector<bool> outside_true_hull(const std::vector<Eigen::Vector3f>& points,
                                     const fs::path& scan, int margin_px, int min_views) {
