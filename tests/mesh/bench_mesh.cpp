@@ -1,8 +1,8 @@
 // bench-mesh: the mesh stage on the 80-shot bunny's cloud, and the same cloud through PCL's
-// Poisson alone and through COLMAP's `poisson_mesher` (its defaults), side by side: seconds,
-// F-score against the true mesh at 1 % of its diagonal, watertight or not. The scan (640x480,
-// calibrated from the true ring) and its dense stage are made first and not timed; the mesh
-// stage is timed as `scanhost reconstruct` runs it, files included. Prints name=value lines.
+// Poisson alone and through COLMAP's `poisson_mesher` (its defaults, and untrimmed), side by side:
+// seconds, F-score against the true mesh at 1 % of its diagonal, watertight or not. The scan
+// (640x480, calibrated from the true ring) and its dense stage are made first and not timed; the
+// mesh stage is timed as `scanhost reconstruct` runs it, files included. Prints name=value lines.
 //
 //   bench_mesh [SHOTS [DIR]]   (80, /tmp/bench-mesh)
 #include <nlohmann/json.hpp>
@@ -126,23 +126,40 @@ int main(int argc, char** argv) {
   const double pcl_s = seconds_since(start);
   const Judged pcl_judged = judge(pcl.mesh, fit, *truth);
 
-  // COLMAP's poisson_mesher at its defaults (depth 13, trim 10).
-  const fs::path colmap_mesh = workspace / "colmap-poisson.ply";
+  // COLMAP's poisson_mesher at its defaults (depth 13, trim 10: on a cloud this size it may trim
+  // everything away, an empty mesh), and untrimmed.
   colmap::ColmapRunner colmap(workspace, nullptr);
-  start = std::chrono::steady_clock::now();
-  colmap.run("bench_poisson_mesher", "poisson_mesher",
-             {"--input_path", dense.cloud.string(), "--output_path", colmap_mesh.string()});
-  const double colmap_s = seconds_since(start);
-  const Judged colmap_judged = judge(mesh::read_mesh(colmap_mesh, 1.0), fit, *truth);
+  const auto colmap_mesher = [&](const char* stage, const std::vector<std::string>& extra,
+                                 Judged* judged) {
+    const fs::path out = workspace / (std::string(stage) + ".ply");
+    std::vector<std::string> args = {"--input_path", dense.cloud.string(), "--output_path",
+                                     out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto begin = std::chrono::steady_clock::now();
+    colmap.run(stage, "poisson_mesher", args);
+    const double seconds = seconds_since(begin);
+    try {
+      *judged = judge(mesh::read_mesh(out, 1.0), fit, *truth);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_mesh: %s: %s\n", stage, e.what());  // empty: judged as nothing
+    }
+    return seconds;
+  };
+  Judged colmap_judged, untrimmed_judged;
+  const double colmap_s = colmap_mesher("colmap_poisson_mesher", {}, &colmap_judged);
+  const double untrimmed_s = colmap_mesher("colmap_poisson_mesher_untrimmed",
+                                           {"--PoissonMeshing.trim", "0"}, &untrimmed_judged);
 
   std::printf("mesh_cloud_points=%zu\n", cloud.size());
   print("mesh_stage", stage_s, ours_judged);
   print("pcl_poisson", pcl_s, pcl_judged);
   print("colmap_poisson_mesher", colmap_s, colmap_judged);
-  std::printf("ratio_mesh_stage_to_colmap_seconds=%.2f\n", stage_s / colmap_s);
-  std::printf("ratio_pcl_poisson_to_colmap_seconds=%.2f\n", pcl_s / colmap_s);
+  print("colmap_poisson_mesher_untrimmed", untrimmed_s, untrimmed_judged);
+  std::printf("ratio_mesh_stage_to_colmap_seconds=%.2f\n", stage_s / untrimmed_s);
+  std::printf("ratio_pcl_poisson_to_colmap_seconds=%.2f\n", pcl_s / untrimmed_s);
   // The targets: the F-score for the mesh, closed, and no slower than COLMAP's mesher
-  // alone though the stage also lays the underside, trims and writes four files.
+  // (untrimmed: at its defaults it may give nothing) though the stage also lays the underside,
+  // trims, colours from the photographs and writes four files.
   std::printf("target_mesh_stage_fscore=0.9\nmeets_mesh_stage_fscore=%s\n",
               ours_judged.fscore >= 0.9 ? "yes" : "no");
   std::printf("target_mesh_stage_watertight=yes\nmeets_mesh_stage_watertight=%s\n",
