@@ -221,11 +221,12 @@ TEST(RenderScene, BunnyIsScaledOntoThePlatter) {
 
 TEST(RenderScene, UnknownObjectNameIsRefusedWithTheChoices) {
   EXPECT_EQ(sim::parse_object_kind("vase"), sim::ObjectKind::kVase);
+  EXPECT_EQ(sim::parse_object_kind("ball"), sim::ObjectKind::kBall);
   try {
     sim::parse_object_kind("teapot");
     FAIL() << "accepted 'teapot'";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("bunny, vase, box or plain"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("bunny, vase, box, ball or plain"), std::string::npos);
   }
 }
 
