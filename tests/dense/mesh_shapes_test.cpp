@@ -1,4 +1,4 @@
-// The shapes from the simulator: a box and a ball (cut flat to stand on), 36 still shots
+// The shapes from the simulator: a box and a ball (cut flat to stand on), 24 still shots
 // at 640x480 calibrated from the true ring, through `scanhost reconstruct`: each mesh closed, one
 // part, the ball's volume within 2 % of the true solid's, the box's within 5 % (its top is seen at
 // 7°, below), and the box's faces flat where the cameras see them.
@@ -24,7 +24,7 @@ fs::path reconstruct_shape(const std::string& name, sim::ObjectKind kind) {
   const fs::path scan = fs::temp_directory_path() / name;
   fs::remove_all(scan);
   sfm_test::SimScanOptions options;
-  options.shots = 36;
+  options.shots = 24;
   options.object = kind;
   options.ground_truth = true;
   sfm_test::write_sim_scan(scan, options);
