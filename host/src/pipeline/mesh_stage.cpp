@@ -99,8 +99,7 @@ MeshResult run_mesh_stage(const DenseResult& dense, const fs::path& workspace,
   result.spacing = surface.spacing;
   const std::vector<DenseView> views = dense_views(workspace / "dense", dense.frame);
   const cloud::TriangleMesh untrimmed = mesh::welded(surface.mesh);
-  cloud::TriangleMesh print =
-      mesh::with_holes_closed(mesh::largest_component(untrimmed), &result.holes_closed);
+  cloud::TriangleMesh print;
   if (options.trim) {
     std::vector<bool> cut = mesh::unsupported_vertices(
         untrimmed, oriented.points, options.unsupported_spacings * surface.spacing);
@@ -125,6 +124,9 @@ MeshResult run_mesh_stage(const DenseResult& dense, const fs::path& workspace,
     } else {
       result.trim_undone = true;
     }
+  }
+  if (!options.trim || result.trim_undone) {
+    print = mesh::with_holes_closed(mesh::largest_component(untrimmed), &result.holes_closed);
   }
   if (dense.frame && !options.open_bottom) mesh::flatten_below_top(print);
   mesh::color_from_cloud(print, points);
