@@ -59,16 +59,7 @@ TEST(DenseBunny, CloudMatchesTheTrueMeshAtOnePercentOfItsDiagonal) {
   const fs::path scan = write_bunny_scan("dense-bunny-scan", kShots);
 
   std::ostringstream out, err;
-  pipeline::CalibrateCommand calibrate;
-  calibrate.input = scan;
-  calibrate.ground_truth = scan / "truth_par.txt";
-  calibrate.calibration = scan / "turntable.calibration.json";
-  ASSERT_EQ(pipeline::run_calibrate(calibrate, out, err), 0) << err.str();
-
-  pipeline::ReconstructCommand reconstruct;
-  reconstruct.input = scan;
-  reconstruct.calibration = calibrate.calibration;
-  ASSERT_EQ(pipeline::run_reconstruct(reconstruct, out, err), 0) << out.str() << err.str();
+  ASSERT_EQ(dense_test::reconstruct_calibrated(scan, out, err), 0) << out.str() << err.str();
   const nlohmann::json metrics =
       nlohmann::json::parse(std::ifstream(scan / "reconstruction" / "metrics.json"));
   ASSERT_TRUE(metrics.contains("ground_truth")) << out.str();

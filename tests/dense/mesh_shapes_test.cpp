@@ -11,7 +11,6 @@
 #include "evaluation/ground_truth_accuracy.h"
 #include "mesh/topology.h"
 #include "mesh_truth.h"
-#include "pipeline/reconstruction.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
 
@@ -29,15 +28,7 @@ fs::path reconstruct_shape(const std::string& name, sim::ObjectKind kind) {
   options.ground_truth = true;
   sfm_test::write_sim_scan(scan, options);
   std::ostringstream out, err;
-  pipeline::CalibrateCommand calibrate;
-  calibrate.input = scan;
-  calibrate.ground_truth = scan / "truth_par.txt";
-  calibrate.calibration = scan / "turntable.calibration.json";
-  EXPECT_EQ(pipeline::run_calibrate(calibrate, out, err), 0) << err.str();
-  pipeline::ReconstructCommand reconstruct;
-  reconstruct.input = scan;
-  reconstruct.calibration = calibrate.calibration;
-  EXPECT_EQ(pipeline::run_reconstruct(reconstruct, out, err), 0) << out.str() << err.str();
+  EXPECT_EQ(dense_test::reconstruct_calibrated(scan, out, err), 0) << out.str() << err.str();
   return scan;
 }
 

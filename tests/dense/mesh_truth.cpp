@@ -10,6 +10,7 @@
 #include "evaluation/ground_truth_accuracy.h"
 #include "mesh/mesh_export.h"
 #include "mesh/visual_hull.h"
+#include "pipeline/reconstruction.h"
 #include "scanfolder/ground_truth_files.h"
 
 namespace dense_test {
@@ -46,6 +47,18 @@ mesh::HullView true_view(const nlohmann::json& record, const cloud::TriangleMesh
 }
 
 }  // namespace
+
+int reconstruct_calibrated(const fs::path& scan, std::ostream& out, std::ostream& err) {
+  pipeline::CalibrateCommand calibrate;
+  calibrate.input = scan;
+  calibrate.ground_truth = scan / "truth_par.txt";
+  calibrate.calibration = scan / "turntable.calibration.json";
+  if (const int status = pipeline::run_calibrate(calibrate, out, err)) return status;
+  pipeline::ReconstructCommand reconstruct;
+  reconstruct.input = scan;
+  reconstruct.calibration = calibrate.calibration;
+  return pipeline::run_reconstruct(reconstruct, out, err);
+}
 
 cloud::TriangleMesh mesh_in_truth_frame(const fs::path& scan) {
   const fs::path workspace = scan / "reconstruction";

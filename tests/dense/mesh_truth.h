@@ -4,11 +4,17 @@
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <vector>
 
 #include "cloud/point_cloud.h"
 
 namespace dense_test {
+
+// Calibrates the scan's turntable from its true ring (truth_par.txt, as `scanhost calibrate`
+// once per machine), then runs `scanhost reconstruct` with that calibration at its defaults. The
+// exit status of the first step that failed, or 0.
+int reconstruct_calibrated(const std::filesystem::path& scan, std::ostream& out, std::ostream& err);
 
 // The reconstruction's mesh.stl (platter frame, mm, as metrics.json's dense.frame says) in the
 // truth's platter frame: through the model's frame and the similarity that fits the model's
