@@ -6,7 +6,7 @@ set(SCANHOST_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(SCANHOST_LAYERS
     util serial profile config          # the bottom
     geometry colmap scanfolder board camera simavr  # shared services
-    capture sfm cloud mesh mvs evaluation sim  # the stages and the simulator
+    capture sfm cloud mesh mvs evaluation report sim  # the stages and the simulator
     pipeline                            # the reconstruction's orchestrator
     app)                                # the command lines
 set(SCANHOST_LAYERS ${SCANHOST_LAYERS} PARENT_SCOPE)

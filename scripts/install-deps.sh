@@ -15,10 +15,12 @@ packages=(
   libopencv-dev libjpeg-dev colmap libpcl-dev libeigen3-dev libnanoflann-dev libtbb-dev
   # meshes: the files (STL, GLB, OBJ, PLY) and the web copy's simplification
   libassimp-dev libmeshoptimizer-dev
+  # the report: three.js, inlined into report.html at build time
+  libjs-three
   # small host libraries
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
-  # tests, fuzzing and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  # tests, fuzzing and benchmarks; chromium opens the report headless (WebGL on SwiftShader)
+  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev chromium
   # the format check (scripts/check-format.sh, CTest format.clang_format)
   clang-format
   # mechanics: render the printable parts (MCAD gears) to STL, check they are closed manifolds,

@@ -2,8 +2,8 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(spdlog CONFIG REQUIRED)
 add_library(scanhost_app STATIC
-  board_command.cpp export_command.cpp number_flags.cpp ports_command.cpp reconstruct_command.cpp scan_command.cpp
-  selfcheck.cpp sim_command.cpp sim_flags.cpp)
+  board_command.cpp export_command.cpp number_flags.cpp ports_command.cpp reconstruct_command.cpp
+  report_command.cpp scan_command.cpp   selfcheck.cpp sim_command.cpp sim_flags.cpp)
 target_include_directories(scanhost_app PUBLIC ${SCANHOST_SRC})
 target_link_libraries(scanhost_app PUBLIC scanhost_pipeline scanhost_capture scanhost_sim
   scanhost_profile scanhost_serial scanhost_util scanner_protocol CLI11::CLI11 spdlog::spdlog)

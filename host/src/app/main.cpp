@@ -9,6 +9,7 @@
 #include "app/number_flags.h"
 #include "app/ports_command.h"
 #include "app/reconstruct_command.h"
+#include "app/report_command.h"
 #include "app/scan_command.h"
 #include "app/selfcheck.h"
 #include "app/sim_command.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   app::add_reconstruct_command(app, &exit_code);
   app::add_calibrate_command(app, &exit_code);
   app::add_export_command(app, &exit_code);
+  app::add_report_command(app, &exit_code);
   app::refuse_non_finite_numbers(app);
 
   try {

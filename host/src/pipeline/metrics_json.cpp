@@ -94,10 +94,11 @@ json ground_truth_json(const evaluation::GroundTruthReport& report) {
 }  // namespace
 
 json to_json(const ReconstructionMetrics& m) {
-  json doc = evaluation::to_json(m.sparse);
+  json doc = m.sparse ? evaluation::to_json(*m.sparse) : json::object();
   if (m.dense) doc["dense"] = dense_json(*m.dense);
   if (m.mesh) doc["mesh"] = mesh_json(*m.mesh);
   if (m.ground_truth) doc["ground_truth"] = ground_truth_json(*m.ground_truth);
+  if (m.failure) doc["failure"] = {{"stage", m.failure->stage}, {"message", m.failure->message}};
   return doc;
 }
 

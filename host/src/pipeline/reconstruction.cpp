@@ -11,6 +11,7 @@
 #include "evaluation/sparse_metrics.h"
 #include "pipeline/dense_stage.h"
 #include "pipeline/metrics_json.h"
+#include "pipeline/report_stage.h"
 #include "pipeline/workspace.h"
 #include "profile/machine_profile.h"
 #include "scanfolder/angle_list.h"
@@ -214,36 +215,64 @@ fs::path default_profile() {
   return SCANNER_DEFAULT_PROFILE;
 }
 
+namespace {
+
+// The workspace a failed run wrote into, when it got as far as claiming one (else nothing of it
+// is scanhost's to write).
+std::optional<fs::path> claimed_workspace(const ReconstructCommand& command) {
+  try {
+    const fs::path ws =
+        workspace_for(command.input, fs::is_regular_file(command.input / "scan.json"), command.out);
+    if (fs::is_regular_file(ws / kWorkspaceMarker)) return ws;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// A failed run leaves what it had (metrics.json with the figures so far and the failure) and the
+// report that says why.
+void record_failure(const ReconstructCommand& command, ReconstructionMetrics& metrics,
+                    const std::string& stage, const std::string& message, std::ostream& out) {
+  const std::optional<fs::path> ws = claimed_workspace(command);
+  if (!ws) return;
+  metrics.failure = Failure{stage, message};
+  try {
+    write_metrics_json(metrics, *ws / "metrics.json");
+  } catch (const std::exception& e) {
+    out << "metrics.json not written: " << e.what() << '\n';
+  }
+  write_report_of(command.input, *ws, {}, out);
+}
+
+}  // namespace
+
 int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::ostream& err) {
   const util::StopSignals signals;
+  ReconstructionMetrics metrics;
+  std::string stage_name = "sparse";
+  std::optional<fs::path> workspace;
   try {
     const SparseStage stage = run_sparse_stage(command, out);
+    workspace = stage.workspace;
     const fs::path metrics_path = stage.workspace / "metrics.json";
-    ReconstructionMetrics metrics{stage.metrics, {}, {}, {}};
+    metrics.sparse = stage.metrics;
     out << '\n';
     evaluation::print_table(stage.metrics, out);
     out << "\nmodel: " << stage.result.model_dir.string() << "\nmetrics: " << metrics_path.string()
         << '\n';
     if (command.dense) {
-      try {
-        metrics.dense = run_dense_stage(stage, command, out);
-      } catch (...) {
-        write_metrics_json(metrics, metrics_path);  // the sparse figures are not lost
-        throw;
-      }
+      stage_name = "dense";
+      metrics.dense = run_dense_stage(stage, command, out);
       print_dense(*metrics.dense, out);
       if (command.mesh) {
+        stage_name = "mesh";
         MeshOptions mesh;
         mesh.open_bottom = command.open_bottom;
         mesh.poisson.threads = command.threads > 0 ? command.threads : 0;
-        try {
-          metrics.mesh = run_mesh_stage(*metrics.dense, stage.workspace, mesh);
-        } catch (...) {
-          write_metrics_json(metrics, metrics_path);  // the cloud's figures are not lost
-          throw;
-        }
+        metrics.mesh = run_mesh_stage(*metrics.dense, stage.workspace, mesh);
         print_mesh(*metrics.mesh, out);
       }
+      stage_name = "evaluation";
       metrics.ground_truth = evaluate_against_ground_truth(stage, *metrics.dense, out);
     }
     write_metrics_json(metrics, metrics_path);
@@ -254,8 +283,15 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
           "(--keep-workspace keeps them)\n",
           static_cast<double>(freed) / 1e6);
     }
+    write_report_of(command.input, stage.workspace, {}, out);
     return 0;
   } catch (const util::Interrupted&) {
+    if (workspace) {  // the figures so far are not lost
+      try {
+        write_metrics_json(metrics, *workspace / "metrics.json");
+      } catch (const std::exception&) {
+      }
+    }
     err << "scanhost reconstruct: interrupted; the scan folder " << command.input.string()
         << " is as it was: run the same command again to start over\n";
     return 130;
@@ -265,6 +301,7 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
     const std::optional<std::string> full =
         util::disk_full_note(command.out ? *command.out : command.input);
     if (full && what.find(" is full (") == std::string::npos) err << "  " << *full << '\n';
+    record_failure(command, metrics, stage_name, what, out);
     return 1;
   }
 }

@@ -1,5 +1,7 @@
 #include "scanfolder/records.h"
 
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "util/json_input.h"
@@ -111,6 +113,33 @@ ShotRecord record_from_json(const json& j) {
   r.sha256 = j.value("sha256", std::string());
   r.board_session = static_cast<int>(util::json_integer(j, "board_session", 0, 65535, 0));
   return r;
+}
+
+std::vector<JournalEntry> read_journal(const fs::path& dir) {
+  const fs::path journal = dir / "journal.jsonl";
+  std::istringstream lines(util::read_text(journal));
+  std::vector<JournalEntry> entries;
+  std::set<std::string> files;
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      ShotRecord record = record_from_json(util::parse_json(line, util::kMaxTextBytes));
+      if (record.index != static_cast<int>(entries.size())) {
+        throw std::runtime_error("index " + std::to_string(record.index) + ", expected " +
+                                 std::to_string(entries.size()));
+      }
+      if (!files.insert(fs::path(record.file).lexically_normal().string()).second) {
+        throw std::runtime_error("image " + util::printable(record.file) +
+                                 " is named by an earlier record too");
+      }
+      entries.push_back({number, std::move(record)});
+    } catch (const std::exception& e) {
+      throw std::runtime_error(journal.string() + " line " + std::to_string(number) + ": " +
+                               e.what());
+    }
+  }
+  return entries;
 }
 
 }  // namespace scanfolder

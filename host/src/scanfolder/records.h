@@ -62,4 +62,15 @@ ScanManifest read_manifest(const std::filesystem::path& dir);
 nlohmann::json record_to_json(const ShotRecord& record);
 ShotRecord record_from_json(const nlohmann::json& j);
 
+// A journal record and the line of <scan>/journal.jsonl it was read from.
+struct JournalEntry {
+  int line = 0;
+  ShotRecord record;
+};
+
+// <dir>/journal.jsonl read and parsed: blank lines skipped, each record's index the next in
+// capture order and each image named once. Throws std::runtime_error naming the file, the line
+// and what is wrong. The images are not opened.
+std::vector<JournalEntry> read_journal(const std::filesystem::path& dir);
+
 }  // namespace scanfolder

@@ -5,14 +5,11 @@
 #include "scanfolder/scan_writer.h"
 #include "util/json_input.h"
 #include "util/printable.h"
-#include "util/text_file.h"
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 
 namespace scanfolder {
@@ -20,8 +17,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-using util::read_text;
 
 // The image a journal record names, checked: inside the folder once links are resolved, a
 // regular file, a whole JPEG, the bytes the journal's checksum was taken of.
@@ -96,24 +91,11 @@ ScanInput read_scan_folder(const fs::path& dir) {
   }
 
   const fs::path journal = dir / "journal.jsonl";
-  std::istringstream lines(read_text(journal));
-  std::string line;
-  std::set<std::string> files;
-  for (int number = 1; std::getline(lines, line); ++number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+  for (const JournalEntry& entry : read_journal(dir)) {
     try {
-      const ShotRecord record = record_from_json(util::parse_json(line, util::kMaxTextBytes));
-      if (record.index != static_cast<int>(input.shots.size())) {
-        throw std::runtime_error("index " + std::to_string(record.index) + ", expected " +
-                                 std::to_string(input.shots.size()));
-      }
-      if (!files.insert(fs::path(record.file).lexically_normal().string()).second) {
-        throw std::runtime_error("image " + util::printable(record.file) +
-                                 " is named by an earlier record too");
-      }
-      input.shots.push_back(shot_from_record(record, dir));
+      input.shots.push_back(shot_from_record(entry.record, dir));
     } catch (const std::exception& e) {
-      throw std::runtime_error(journal.string() + " line " + std::to_string(number) + ": " +
+      throw std::runtime_error(journal.string() + " line " + std::to_string(entry.line) + ": " +
                                e.what());
     }
   }

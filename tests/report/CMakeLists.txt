@@ -1,0 +1,20 @@
+# The scan report (host/src/report): its parts without a browser, and the page in headless
+# Chromium (browser_check, shared with the sfm and dense tests whose reconstructions end in a
+# report).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_executable(report_tests report_test.cpp)
+target_link_libraries(report_tests PRIVATE scanhost_report opencv_core opencv_imgcodecs
+  GTest::gtest_main)
+scanner_gtest(report_tests unit)
+
+add_library(report_browser STATIC browser_check.cpp)
+target_include_directories(report_browser PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(report_browser PUBLIC scanhost_util nlohmann_json::nlohmann_json opencv_core
+  GTest::gtest PRIVATE opencv_imgproc opencv_imgcodecs)
+
+add_executable(report_browser_tests report_browser_test.cpp)
+target_link_libraries(report_browser_tests PRIVATE report_browser scanhost_pipeline
+  opencv_core opencv_imgcodecs GTest::gtest_main)
+scanner_gtest(report_browser_tests integration PROPERTIES TIMEOUT 300)
