@@ -15,8 +15,8 @@ packages=(
   libopencv-dev libjpeg-dev colmap libpcl-dev libeigen3-dev libnanoflann-dev libtbb-dev
   # meshes: the files (STL, GLB, OBJ, PLY) and the web copy's simplification
   libassimp-dev libmeshoptimizer-dev
-  # the report: three.js, inlined into report.html at build time
-  libjs-three
+  # the report: three.js, inlined into report.html at build time; its animated WebP
+  libjs-three libwebp-dev
   # small host libraries
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests, fuzzing and benchmarks; chromium opens the report headless (WebGL on SwiftShader)

@@ -34,7 +34,7 @@ if(TARGET scanhost_sim_camera)
     mesh_truth.cpp mesh_shapes_test.cpp ../sfm/sim_scan_writer.cpp)
   target_include_directories(dense_bunny_tests PRIVATE ../sfm)
   target_link_libraries(dense_bunny_tests PRIVATE scanhost_pipeline scanhost_sim_camera
-    GTest::gtest_main)
+    report_browser GTest::gtest_main)
   scanner_gtest(dense_bunny_tests e2e PROPERTIES TIMEOUT 600)
 
   # The platter cut's whole matrix (platter_matrix.cpp): hours, so not a CTest test. Not in `all`.

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "browser_check.h"
 #include "cloud/ply.h"
 #include "colmap/model.h"
 #include "evaluation/cloud_accuracy.h"
@@ -148,6 +149,32 @@ TEST(DenseBunny, AQuickUncalibratedScanLeavesNoPlatter) {
   }
   EXPECT_EQ(below, 0u) << out.str();
   std::cout << out.str().substr(out.str().rfind("dense ("));
+
+  // Its report (issue: "headless Chromium opens the report of a small simulator scan"): offline,
+  // the viewer draws the whole cloud, the web mesh and every camera, and is not blank; each plot
+  // has one point per shot or a bar per step.
+  const fs::path html = scan / "reconstruction" / "report.html";
+  ASSERT_NE(out.str().find("report: " + html.string()), std::string::npos) << out.str();
+  EXPECT_TRUE(fs::is_regular_file(scan / "reconstruction" / "spin.webp"));
+  if (const auto missing = report_test::browser_missing()) {
+    std::cout << "report not opened: " << *missing << '\n';
+    return;
+  }
+  const report_test::OpenedReport page = report_test::open_in_chromium(html);
+  report_test::expect_sound_page(page);
+  const nlohmann::json& t = page.selftest;
+  EXPECT_TRUE(t["webgl"].get<bool>());
+  EXPECT_EQ(t["spin"], true) << "the spin.webp poster did not decode";
+  EXPECT_EQ(t["cloudKind"], "dense");
+  EXPECT_EQ(t["points"], metrics["dense"]["cleanup"].back()["points_after"]);
+  EXPECT_EQ(t["meshTriangles"], metrics["mesh"]["web_triangles"]);
+  EXPECT_EQ(t["views"], metrics["registered_images"]);
+  EXPECT_EQ(t["thumbnails"], 24);
+  // The ring's angle of each shot (this scan was written without a board: no reported angles).
+  EXPECT_EQ(t["plots"]["plot-angles"]["count"], 24);
+  EXPECT_EQ(t["plots"]["plot-ring"]["count"], metrics["registered_images"]);
+  EXPECT_EQ(t["plots"]["plot-funnel"]["count"], 1 + metrics["dense"]["cleanup"].size());
+  EXPECT_GT(report_test::viewer_variance(page), 20.0) << "the 3D view looks blank";
 }
 
 }  // namespace

@@ -18,3 +18,10 @@ add_executable(report_browser_tests report_browser_test.cpp)
 target_link_libraries(report_browser_tests PRIVATE report_browser scanhost_pipeline
   opencv_core opencv_imgcodecs GTest::gtest_main)
 scanner_gtest(report_browser_tests integration PROPERTIES TIMEOUT 300)
+
+# bench-report: the 80-shot report's size and time (bench_report.cpp; the scan first, minutes).
+# Build it in a Release tree for figures that mean anything. Not part of `all`.
+add_executable(bench_report EXCLUDE_FROM_ALL bench_report.cpp)
+target_link_libraries(bench_report PRIVATE scanhost_report)
+add_custom_target(bench-report COMMAND bench_report $<TARGET_FILE:scanhost> DEPENDS bench_report
+  scanhost USES_TERMINAL COMMENT "bench-report: the size and time of an 80-shot scan's report")

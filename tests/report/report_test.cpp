@@ -11,6 +11,7 @@
 #include "report/html_page.h"
 #include "report/report.h"
 #include "report/report_data.h"
+#include "report/spin.h"
 #include "report/summary.h"
 #include "report/svg_chart.h"
 #include "report/viewer_payload.h"
@@ -220,6 +221,61 @@ TEST(ReportPage, AHostileNameStaysText) {
   // The error catcher, the data, three.js, its controls and loader, the viewer: no other.
   EXPECT_EQ(count_of(page.html, "<script"), 6u);
   EXPECT_EQ(count_of(page.html, "</script>"), 6u);
+}
+
+// A closed box, `x` by `y` by `z`, its foot at z = 0, red.
+cloud::TriangleMesh a_box(float x, float y, float z) {
+  cloud::TriangleMesh box;
+  for (int i = 0; i < 8; ++i)
+    box.vertices.emplace_back(i & 1 ? x / 2 : -x / 2, i & 2 ? y / 2 : -y / 2, i & 4 ? z : 0);
+  box.colors.assign(8, {220, 30, 30});
+  const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                            {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (const auto& f : faces) box.triangles.emplace_back(f[0], f[1], f[2]);
+  return box;
+}
+
+// The columns of `frame` that hold anything but the background.
+int silhouette_width(const cv::Mat& frame) {
+  int first = frame.cols, last = -1;
+  for (int y = 0; y < frame.rows; ++y)
+    for (int x = 0; x < frame.cols; ++x)
+      if (frame.at<cv::Vec3b>(y, x) != frame.at<cv::Vec3b>(0, 0))
+        first = std::min(first, x), last = std::max(last, x);
+  return last - first + 1;
+}
+
+TEST(Spin, TurnsRoundTheAxisAndShadesTheObjectsColour) {
+  report::SpinOptions options;
+  options.frames = 8;
+  options.width = 160;
+  options.height = 120;
+  const std::vector<cv::Mat> frames = report::spin_frames(a_box(100, 20, 40), options);
+  ASSERT_EQ(frames.size(), 8u);
+  // From -y (frame 0) the box's long side faces the camera; a quarter turn on, its end.
+  EXPECT_GT(silhouette_width(frames[0]), 2 * silhouette_width(frames[2]));
+  EXPECT_NEAR(silhouette_width(frames[0]), silhouette_width(frames[4]), 2);
+  // Red, lit: the centre pixel is the box's colour times a shade in 0.3 .. 1.
+  const cv::Vec3b centre = frames[0].at<cv::Vec3b>(60, 80);
+  EXPECT_GT(centre[2], 0.3 * 220 - 1);
+  EXPECT_LT(centre[0], centre[2] / 3);
+}
+
+TEST(Spin, EncodesOneAnimationFramePerView) {
+  report::SpinOptions options;
+  options.frames = 5;
+  options.width = 64;
+  options.height = 48;
+  cloud::PointCloud points;
+  for (int i = 0; i < 500; ++i) points.points.emplace_back(i % 10, i / 10 % 10, i / 100);
+  const std::string webp =
+      report::encode_webp_animation(report::spin_frames(points, options), options);
+  ASSERT_GT(webp.size(), 12u);
+  EXPECT_EQ(webp.substr(0, 4), "RIFF");
+  EXPECT_EQ(webp.substr(8, 4), "WEBP");
+  EXPECT_EQ(count_of(webp, "ANIM"), 1u);
+  EXPECT_EQ(count_of(webp, "ANMF"), 5u);
+  EXPECT_THROW(report::encode_webp_animation({}, options), std::runtime_error);
 }
 
 // A plain folder of two images and a workspace whose cloud.ply is broken.

@@ -32,7 +32,7 @@ endif()
 # A scan rendered by the simulator's virtual camera; built when that library is in the tree.
 if(TARGET scanhost_sim_camera)
   add_executable(sfm_sim_tests sim_scan_test.cpp sim_scan_writer.cpp)
-  target_link_libraries(sfm_sim_tests PRIVATE scanhost_pipeline scanhost_sim_camera
+  target_link_libraries(sfm_sim_tests PRIVATE scanhost_pipeline scanhost_sim_camera report_browser
     GTest::gtest_main)
   scanner_gtest(sfm_sim_tests e2e PROPERTIES TIMEOUT 600)
 else()

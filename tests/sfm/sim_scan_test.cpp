@@ -12,8 +12,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "browser_check.h"
+#include "pipeline/metrics_json.h"
 #include "pipeline/reconstruction.h"
 #include "pipeline/workspace.h"
+#include "report/report.h"
 #include "sim/scene.h"
 #include "sim_scan_writer.h"
 #include "test_support.h"
@@ -104,6 +107,23 @@ TEST(SimScan, ARejectedFirstPairLetsColmapChooseItsOwn) {
   EXPECT_NE(std::find(stages.begin(), stages.end(), "mapping"), stages.end());
   EXPECT_NE(std::find(stages.begin(), stages.end(), "mapping-any-pair"), stages.end());
   EXPECT_TRUE(fs::is_regular_file(stage.workspace / "logs/mapping-any-pair.log"));
+
+  // A sparse-only report (issue 15: a partial reconstruction's report still opens and says why):
+  // the sparse points and cameras in 3D, the turntable's and the sparse model's plots, and the
+  // warning that the mapper chose its own first pair.
+  pipeline::write_metrics_json({stage.metrics, {}, {}, {}, {}}, stage.workspace / "metrics.json");
+  const report::ReportResult report = report::write_report(command.input, stage.workspace);
+  EXPECT_NE(report.verdict.find("done with"), std::string::npos) << report.verdict;
+  if (const auto missing = report_test::browser_missing()) GTEST_SKIP() << *missing;
+  const report_test::OpenedReport page = report_test::open_in_chromium(report.path);
+  report_test::expect_sound_page(page);
+  EXPECT_EQ(page.selftest["cloudKind"], "sparse");
+  EXPECT_EQ(page.selftest["points"], stage.metrics.points);
+  EXPECT_EQ(page.selftest["views"], kFewShots);
+  for (const char* plot :
+       {"plot-angles", "plot-ring", "plot-reprojection", "plot-tracks", "plot-time"})
+    EXPECT_TRUE(page.selftest["plots"].contains(plot)) << plot;
+  EXPECT_NE(page.dom.find("a first pair of its own choosing"), std::string::npos);
 }
 
 }  // namespace

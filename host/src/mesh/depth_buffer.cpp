@@ -10,14 +10,16 @@
 namespace mesh {
 
 cv::Mat depth_buffer(const cloud::TriangleMesh& mesh, const Eigen::Matrix<double, 3, 4>& projection,
-                     int width, int height) {
+                     int width, int height, cv::Mat* faces) {
   cv::Mat depth(height, width, CV_32F, cv::Scalar(std::numeric_limits<float>::infinity()));
+  if (faces) faces->create(height, width, CV_32S), faces->setTo(-1);
   std::vector<Eigen::Vector3d> pixels(mesh.vertices.size());  // x, y, depth
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const Eigen::Vector3d h = projection * mesh.vertices[i].cast<double>().homogeneous();
     pixels[i] = {h.x() / h.z(), h.y() / h.z(), h.z()};
   }
-  for (const Eigen::Vector3i& f : mesh.triangles) {
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3i& f = mesh.triangles[t];
     const Eigen::Vector3d& a = pixels[size_t(f[0])];
     const Eigen::Vector3d& b = pixels[size_t(f[1])];
     const Eigen::Vector3d& c = pixels[size_t(f[2])];
@@ -42,7 +44,9 @@ cv::Mat depth_buffer(const cloud::TriangleMesh& mesh, const Eigen::Matrix<double
         if (wa < 0 || wb < 0 || wc < 0) continue;
         // Depth is not linear in the image; its inverse is.
         const float z = float(1 / (wa / a.z() + wb / b.z() + wc / c.z()));
-        row[x] = std::min(row[x], z);
+        if (z >= row[x]) continue;
+        row[x] = z;
+        if (faces) faces->at<int>(y, x) = int(t);
       }
     }
   }

@@ -1,11 +1,12 @@
 # The scan report: report.html, one self-contained page (the 3D viewer, the summary, the turntable
-# and cleanup plots as SVG, the shots' contact sheet), read from what a reconstruction left on
-# disk. three.js and its orbit controls and glTF loader come from Debian's libjs-three (MIT,
+# and cleanup plots as SVG, the shots' contact sheet) and spin.webp (the result turning, drawn on
+# the CPU, libwebpmux), read from what a reconstruction left on disk. three.js and its orbit controls and glTF loader come from Debian's libjs-three (MIT,
 # /usr/share/doc/libjs-three/copyright) and are built into scanhost with the viewer's own script
 # and style (assets/), so the page needs no network.
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)
 find_path(THREE_JS_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
 if(NOT THREE_JS_DIR)
   message(FATAL_ERROR "three.js not found in /usr/share/javascript/three: install Debian's "
@@ -30,10 +31,10 @@ endforeach()
 
 add_library(scanhost_report STATIC
   assets.cpp report_data.cpp svg_chart.cpp contact_sheet.cpp viewer_payload.cpp summary.cpp
-  html_page.cpp report.cpp)
+  spin.cpp html_page.cpp report.cpp)
 target_include_directories(scanhost_report PUBLIC ${SCANHOST_SRC})
 set_source_files_properties(assets.cpp PROPERTIES COMPILE_DEFINITIONS "${asset_definitions}"
   OBJECT_DEPENDS "${asset_files}")
-target_link_libraries(scanhost_report PUBLIC scanhost_colmap scanhost_cloud scanhost_scanfolder
-  scanhost_util nlohmann_json::nlohmann_json PRIVATE fmt::fmt opencv_core opencv_imgproc
-  opencv_imgcodecs)
+target_link_libraries(scanhost_report PUBLIC scanhost_colmap scanhost_cloud scanhost_mesh
+  scanhost_scanfolder scanhost_util nlohmann_json::nlohmann_json opencv_core PRIVATE fmt::fmt
+  opencv_imgproc opencv_imgcodecs PkgConfig::WEBPMUX)

@@ -182,7 +182,7 @@ std::string figures(std::initializer_list<std::string> plots) {
 
 }  // namespace
 
-Page render_page(const ReportData& data, const PageOptions& options) {
+Page render_page(const ReportData& data, const PageOptions& options, const std::string& spin_webp) {
   std::vector<ShotTile> tiles;
   std::vector<std::optional<double>> mask_fractions;
   for (const Shot& shot : data.shots) {
@@ -255,8 +255,14 @@ Page render_page(const ReportData& data, const PageOptions& options) {
       "' '));log.apply(console,arguments);};})();</script>";
   html += "<style>" + std::string(report_css()) + "</style></head><body>\n";
   const char* verdict_class = s.failure ? "fail" : s.warnings.empty() ? "good" : "warn";
-  html += fmt::format("<header><h1>{}</h1><p class=\"verdict {}\" id=\"verdict\">{}</p></header>\n",
-                      escape_xml(title), verdict_class, escape_xml(s.verdict));
+  std::string poster;
+  if (!spin_webp.empty()) {
+    poster = "<img id=\"spin\" alt=\"the result, turning\" src=\"data:image/webp;base64," +
+             util::base64_encode(spin_webp) + "\">";
+  }
+  html +=
+      fmt::format("<header>{}<h1>{}</h1><p class=\"verdict {}\" id=\"verdict\">{}</p></header>\n",
+                  poster, escape_xml(title), verdict_class, escape_xml(s.verdict));
   html += section("result", "The result", viewer);
   html += section("summary-section", "Summary", summary);
   html += section("turntable", "The turntable", figures({angle_plot(data), ring_plot(data)}));

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "report/report_data.h"
+#include "report/spin.h"
 #include "report/summary.h"
 #include "report/viewer_payload.h"
 
@@ -15,6 +16,8 @@ namespace report {
 struct PageOptions {
   ViewerOptions viewer;
   int tile_size = 480;  // the longest side of each shot's picture, pixels
+  bool spin = true;     // spin.webp, drawn beside the report and shown at its top
+  SpinOptions spin_options;
 };
 
 struct Page {
@@ -22,6 +25,8 @@ struct Page {
   Summary summary;
 };
 
-Page render_page(const ReportData& data, const PageOptions& options);
+// `spin_webp`: the animated WebP shown in the header, when there is one.
+Page render_page(const ReportData& data, const PageOptions& options,
+                 const std::string& spin_webp = {});
 
 }  // namespace report

@@ -1,9 +1,11 @@
-// The scan report written: <workspace>/report.html from what the scan folder (or plain folder of
-// images) and the reconstruction's workspace hold, without rerunning anything.
+// The scan report written: <workspace>/report.html (and spin.webp, the result turning) from what
+// the scan folder (or plain folder of images) and the reconstruction's workspace hold, without
+// rerunning anything.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "report/html_page.h"
@@ -11,9 +13,10 @@
 namespace report {
 
 struct ReportResult {
-  std::filesystem::path path;  // <workspace>/report.html
-  std::string verdict;         // the summary's one line
-  bool failed = false;         // the reconstruction did not finish
+  std::filesystem::path path;                 // <workspace>/report.html
+  std::optional<std::filesystem::path> spin;  // <workspace>/spin.webp, when there was a result
+  std::string verdict;                        // the summary's one line
+  bool failed = false;                        // the reconstruction did not finish
   uintmax_t bytes = 0;
   double seconds = 0;  // to read everything and write the page
 };

@@ -5,6 +5,7 @@
 
 #include "cloud/ply.h"
 #include "colmap/model.h"
+#include "mesh/mesh_export.h"
 #include "scanfolder/scan_input.h"
 #include "util/json_input.h"
 #include "util/text_file.h"
@@ -156,7 +157,10 @@ ReportData read_report_data(const fs::path& input, const fs::path& workspace) {
   attempt(data, "cloud.ply", [&] { read_cloud(data); });
   const fs::path glb = workspace / "mesh.glb";
   if (fs::is_regular_file(glb)) {
-    attempt(data, "mesh.glb", [&] { data.glb = util::read_text(glb, util::kMaxImageBytes); });
+    attempt(data, "mesh.glb", [&] {
+      data.glb = util::read_text(glb, util::kMaxImageBytes);
+      data.mesh = mesh::read_mesh(glb, data.frame ? 0.001 : 1.0);
+    });
   }
   return data;
 }

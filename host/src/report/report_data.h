@@ -60,6 +60,7 @@ struct ReportData {
   std::optional<cloud::PointCloud> cloud;   // cloud.ply in the report's frame
   cloud::PointCloud sparse_points;          // the sparse model's, in the report's frame
   std::optional<std::string> glb;           // mesh.glb's bytes (already in the platter frame)
+  std::optional<cloud::TriangleMesh> mesh;  // mesh.glb read, in the report's frame and units
   std::vector<std::string> problems;        // pieces that could not be read, and why
 };
 

@@ -23,6 +23,8 @@
       selftest.canvas = { x: r.left + window.scrollX, y: r.top + window.scrollY,
                           width: r.width, height: r.height };
     }
+    var spin = document.getElementById('spin');
+    selftest.spin = spin ? spin.complete && spin.naturalWidth > 0 : null;
     selftest.plots = plots;
     selftest.thumbnails = images.length;
     selftest.thumbnailsLoaded = loaded;
