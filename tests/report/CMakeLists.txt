@@ -1,12 +1,12 @@
-# The scan report (host/src/report): its parts without a browser, and the page in headless
-# Chromium (browser_check, shared with the sfm and dense tests whose reconstructions end in a
-# report).
+# The scan report (host/src/report): its parts without a browser, the terminal's progress lines,
+# and the page in headless Chromium (browser_check, shared with the sfm and dense tests whose
+# reconstructions end in a report).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json CONFIG REQUIRED)
 
-add_executable(report_tests report_test.cpp)
-target_link_libraries(report_tests PRIVATE scanhost_report opencv_core opencv_imgcodecs
-  GTest::gtest_main)
+add_executable(report_tests report_test.cpp terminal_test.cpp)
+target_link_libraries(report_tests PRIVATE scanhost_report scanhost_pipeline opencv_core
+  opencv_imgcodecs GTest::gtest_main)
 scanner_gtest(report_tests unit)
 
 add_library(report_browser STATIC browser_check.cpp)

@@ -173,8 +173,14 @@ TEST(Summary, WarnsOfSlippedUnregisteredAndEmptyMaskedShots) {
   EXPECT_NE(all.find("1.jpg, 2.jpg"), std::string::npos) << all;
   EXPECT_NE(all.find("1 shot not registered: 3.jpg"), std::string::npos) << all;
   EXPECT_NE(all.find("1 mask kept almost nothing"), std::string::npos) << all;
-  // A calibrated run forces no first pair: no warning about one.
+  // The mapper chose its own first pair, but not because the chosen one failed: no warning.
   EXPECT_EQ(all.find("first pair"), std::string::npos) << all;
+  data.metrics["stages"].push_back({{"name", "mapping-any-pair"}, {"seconds", 1}});
+  const report::Summary retried = report::summarize(data, {0.2, 0.005, std::nullopt, 0.3});
+  ASSERT_EQ(retried.warnings.size(), s.warnings.size() + 1);
+  EXPECT_NE(retried.warnings[2].find("first pair chosen from the angles gave the mapper no model"),
+            std::string::npos)
+      << retried.warnings[2];
   EXPECT_EQ(s.verdict.rfind("done with 3 warnings", 0), 0u) << s.verdict;
 }
 

@@ -58,6 +58,7 @@ cli_test(scan_cli_config_wraps 2 "images is out of range .is 4294967304" scan --
 cli_test(scan_cli_bad_value 2 "images must be in 1..3600" scan --images 0 --no-reconstruct)
 cli_test(scan_cli_bad_direction 2 "--direction must be .ccw. or .cw." scan --direction up)
 cli_test(board_cli_bad_action 2 "usage: scanhost board" board fly)
+cli_test(report_cli_bad_size 2 "--shot-size: Value 1 not in range 32 to 4096" report ${scan_tmp} --shot-size 1)
 cli_test(export_cli_bad_format 2 "--format: png not in {stl,glb,obj,ply}" export ${scan_tmp} --format png --out x.png)
 cli_test(sim_cli_open_bind 2 "without a token would let anyone on that network" sim --camera-bind 0.0.0.0 --duration 1)
 # 0: help and version.
@@ -72,6 +73,8 @@ set_tests_properties(sim_cli_open_bind_with_a_token PROPERTIES LABELS integratio
 cli_test(scan_cli_absent_port 1 "scanhost-no-such-port does not exist" scan --port /dev/scanhost-no-such-port
   --camera folder --camera-folder ${scan_tmp}/pickup --no-reconstruct)
 cli_test(export_cli_no_mesh 1 "holds no mesh.ply .nor reconstruction/mesh.ply.: run scanhost reconstruct first" export ${scan_tmp} --format stl --out ${scan_tmp}/x.stl)
+cli_test(report_cli_no_reconstruction 1 "pickup-ws holds no reconstruction: run scanhost reconstruct first" report
+  ${scan_tmp}/pickup --out ${scan_tmp}/pickup-ws)
 cli_test(scan_cli_not_a_serial_port 1 "/dev/null is not a serial port" scan --port /dev/null
   --camera folder --camera-folder ${scan_tmp}/pickup --no-reconstruct)
 cli_test(scan_cli_out_is_a_file 1 "is a file, not a folder: give another --out[\r\n]*$" scan --sim --out ${scan_tmp}/a-file

@@ -123,7 +123,7 @@ TEST(SimScan, ARejectedFirstPairLetsColmapChooseItsOwn) {
   for (const char* plot :
        {"plot-angles", "plot-ring", "plot-reprojection", "plot-tracks", "plot-time"})
     EXPECT_TRUE(page.selftest["plots"].contains(plot)) << plot;
-  EXPECT_NE(page.dom.find("a first pair of its own choosing"), std::string::npos);
+  EXPECT_NE(page.dom.find("a pair of its own choosing"), std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "app/reconstruct_command.h"
 
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <array>
@@ -88,6 +89,7 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(2, 100000));
   sub->callback([command, paths, exit_code] {
     paths->apply_to(*command);
+    command->interactive = isatty(STDOUT_FILENO) != 0;
     *exit_code = pipeline::run_reconstruct(*command, std::cout, std::cerr);
   });
 }

@@ -1,5 +1,7 @@
 #include "app/scan_command.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <iostream>
 
@@ -59,6 +61,7 @@ int run_scan(const ScanRequest& request, ScanParts parts, std::ostream& out, std
   }
   job.out = request.out;
   job.resume = request.resume;
+  job.interactive = &out == &std::cout && isatty(STDOUT_FILENO) != 0;
   if (!request.resume.empty()) job.images_asked = request.images;
   if (request.sim) {
     SimulatorFlags flags = request.sim_flags;

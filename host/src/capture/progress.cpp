@@ -4,20 +4,18 @@
 #include <cstdio>
 #include <ostream>
 
+#include "util/progress_bar.h"
+
 namespace capture {
 
 Progress::Progress(std::ostream& out, int total, bool interactive)
     : out_(out), total_(total), interactive_(interactive) {}
 
 std::string Progress::render(int done, int total, double angle_deg, double eta_s) {
-  constexpr int kWidth = 30;
-  const int filled = total > 0 ? done * kWidth / total : kWidth;
-  std::string bar = "[" + std::string(filled, '#') + std::string(kWidth - filled, '-') + "]";
-  const long eta = std::lround(std::max(0.0, eta_s));
   char text[96];
-  std::snprintf(text, sizeof text, " %d/%d  %7.2f°  ETA %ld:%02ld", done, total, angle_deg,
-                eta / 60, eta % 60);
-  return bar + text;
+  std::snprintf(text, sizeof text, " %d/%d  %7.2f°  ETA ", done, total, angle_deg);
+  return util::progress_bar(size_t(std::max(done, 0)), size_t(std::max(total, 0))) + text +
+         util::clock_time(eta_s);
 }
 
 void Progress::update(int done, int taken, double angle_deg, double seconds) {

@@ -6,7 +6,8 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_package(spdlog CONFIG REQUIRED)
 add_library(scanhost_pipeline STATIC
-  dense_stage.cpp export.cpp mesh_stage.cpp metrics_json.cpp reconstruction.cpp report_stage.cpp
+  dense_stage.cpp export.cpp mesh_stage.cpp metrics_json.cpp progress_lines.cpp reconstruction.cpp
+  report_stage.cpp
   scan_session.cpp workspace.cpp)
 target_include_directories(scanhost_pipeline PUBLIC ${SCANHOST_SRC})
 target_compile_definitions(scanhost_pipeline PRIVATE SCANNER_DEFAULT_PROFILE="${MACHINE_PROFILE}")

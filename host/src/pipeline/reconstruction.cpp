@@ -11,6 +11,7 @@
 #include "evaluation/sparse_metrics.h"
 #include "pipeline/dense_stage.h"
 #include "pipeline/metrics_json.h"
+#include "pipeline/progress_lines.h"
 #include "pipeline/report_stage.h"
 #include "pipeline/workspace.h"
 #include "profile/machine_profile.h"
@@ -168,7 +169,8 @@ DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& 
   options.clean.dbscan_options.min_points = command.dbscan_min_points;
   options.stereo.colmap = command.colmap;
   options.stereo.threads = command.threads;
-  return run_dense(options, [&out](const std::string& line) { out << line << '\n' << std::flush; });
+  ProgressLines progress(out, command.interactive);
+  return run_dense(options, [&progress](const std::string& line) { progress(line); });
 }
 
 void print_dense(const DenseResult& dense, std::ostream& out) {

@@ -40,6 +40,7 @@ struct ReconstructCommand {
   float dbscan_eps = 0;        // 0: automatic, from the k-distance curve
   size_t dbscan_min_points = 10;
   bool keep_workspace = false;  // keep the dense stage's undistorted images and depth maps
+  bool interactive = false;     // `out` is a terminal: per-view progress redrawn in place
 };
 
 struct CalibrateCommand {

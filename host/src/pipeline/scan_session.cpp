@@ -226,6 +226,7 @@ int run_scan(const ScanJob& job, ScanParts parts, std::ostream& out, std::ostrea
   if (!c.reconstruct) return 0;
   ReconstructCommand reconstruct;
   reconstruct.input = folder->dir();
+  reconstruct.interactive = job.interactive;
   return run_reconstruct(reconstruct, out, err);
 }
 

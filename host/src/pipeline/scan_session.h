@@ -32,6 +32,7 @@ struct ScanJob {
   std::filesystem::path resume;              // the folder to continue instead
   std::optional<int> images_asked;           // an N given with resume: it must be the folder's
   std::optional<sim::SimOptions> simulator;  // scan the built-in simulator
+  bool interactive = false;                  // `out` is a terminal: progress redrawn in place
 };
 
 // Runs the scan; returns the exit status: 0 done, 1 failed, 2 bad configuration, 130 interrupted.

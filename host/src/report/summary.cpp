@@ -151,11 +151,13 @@ void warnings(const ReportData& data, const std::vector<std::optional<double>>& 
         fmt::format("{:.0f} shots were posed on the ring without the mapper registering them",
                     *registered - *mapper));
   }
-  const std::string mode = at(m, "mode").is_string() ? m["mode"].get<std::string>() : "";
-  if (mode.rfind("incremental", 0) == 0 && at(m, "initial_pair").is_null() && data.is_scan_folder) {
-    s.warnings.push_back(
-        "the mapper started from a first pair of its own choosing: the pair chosen "
-        "from the angles gave no model");
+  // The sparse stage retries the mapper without its chosen first pair when that gave no model.
+  for (const json& stage : at(m, "stages")) {
+    if (stage.is_object() && stage.value("name", std::string()) == "mapping-any-pair") {
+      s.warnings.push_back(
+          "the first pair chosen from the angles gave the mapper no model: it started from a pair "
+          "of its own choosing");
+    }
   }
   if (!empty_masks.empty()) {
     s.warnings.push_back(fmt::format(
