@@ -175,6 +175,11 @@ TEST(DenseBunny, AQuickUncalibratedScanLeavesNoPlatter) {
   EXPECT_EQ(t["plots"]["plot-ring"]["count"], metrics["registered_images"]);
   EXPECT_EQ(t["plots"]["plot-funnel"]["count"], 1 + metrics["dense"]["cleanup"].size());
   EXPECT_GT(report_test::viewer_variance(page), 20.0) << "the 3D view looks blank";
+  // In a narrow window (headless Chromium's narrowest, 500 px, near a phone's) nothing sticks
+  // out sideways: the plots, the table and the sheet reflow.
+  const nlohmann::json phone = report_test::selftest_at_width(html, 500);
+  EXPECT_EQ(phone["errors"], nlohmann::json::array()) << phone.dump();
+  EXPECT_LE(phone["pageWidth"].get<int>(), phone["windowWidth"].get<int>()) << phone.dump();
 }
 
 }  // namespace

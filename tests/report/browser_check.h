@@ -25,6 +25,10 @@ struct OpenedReport {
 // Throws std::runtime_error when Chromium fails or the page wrote no self-test.
 OpenedReport open_in_chromium(const std::filesystem::path& html);
 
+// Only the self-test, in a window `width` pixels wide (headless Chromium's narrowest is 500): its
+// pageWidth says whether anything sticks out sideways.
+nlohmann::json selftest_at_width(const std::filesystem::path& html, int width);
+
 // What every report passes: no script error, no request but data: URIs, each plot draws the data
 // points it declares (and declares some), every shot's picture decodes (gtest expectations).
 void expect_sound_page(const OpenedReport& page);

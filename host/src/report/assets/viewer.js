@@ -26,6 +26,8 @@
     var spin = document.getElementById('spin');
     selftest.spin = spin ? spin.complete && spin.naturalWidth > 0 : null;
     selftest.plots = plots;
+    selftest.pageWidth = document.documentElement.scrollWidth;
+    selftest.windowWidth = window.innerWidth;
     selftest.thumbnails = images.length;
     selftest.thumbnailsLoaded = loaded;
     selftest.errors = window.reportErrors || [];
