@@ -249,7 +249,7 @@ TEST(GroundTruthCloud, AlignsTheModelFrameByCameraCentresAndMeasuresTheCloud) {
   EXPECT_GT(judged.accuracy.fscore, 0.99);
   EXPECT_EQ(judged.accuracy.far_points, 0u);
 
-  pipeline::write_metrics_json({{}, {}, {}, judged}, root / "metrics.json");
+  pipeline::write_metrics_json({{}, {}, {}, judged, {}}, root / "metrics.json");
   const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(root / "metrics.json"));
   for (const char* key :
        {"accuracy_mean", "accuracy_median", "accuracy_p90", "completeness", "precision", "recall",

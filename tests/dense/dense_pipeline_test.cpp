@@ -127,7 +127,7 @@ TEST(DenseStage, TempleSparseRingGivesAColouredCloudMeshAndMetrics) {
   EXPECT_GE(share_in_true_box(cloud), 0.85);  // a bound against getting worse
   ASSERT_EQ(result.clean.steps.size(), 2u);
   EXPECT_EQ(result.clean.steps[0].before, result.fused_points);
-  pipeline::write_metrics_json({{}, result, {}, {}}, ws / "metrics.json");
+  pipeline::write_metrics_json({{}, result, {}, {}, {}}, ws / "metrics.json");
   std::ifstream in(ws / "metrics.json");
   const nlohmann::json metrics = nlohmann::json::parse(in);
   EXPECT_EQ(metrics["dense"]["cleanup"][1]["points_after"], cloud.size());

@@ -4,7 +4,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 add_library(mesh_shapes STATIC shapes.cpp)
 target_link_libraries(mesh_shapes PUBLIC scanhost_cloud)
-add_executable(mesh_tests mesh_test.cpp trim_test.cpp view_colors_test.cpp)
+add_executable(mesh_tests mesh_test.cpp trim_test.cpp view_colors_test.cpp texture_test.cpp)
 target_link_libraries(mesh_tests PRIVATE scanhost_mesh mesh_shapes opencv_imgproc GTest::gtest_main)
 scanner_gtest(mesh_tests unit)
 

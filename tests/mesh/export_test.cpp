@@ -3,11 +3,17 @@
 // (npm gltf-validator, which scripts/test.sh installs under the build folder) with no error.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
 #include "mesh/mesh_export.h"
 #include "mesh/poisson.h"
+#include "mesh/texture_atlas.h"
 #include "mesh/topology.h"
 #include "mesh/vertex_colors.h"
 #include "shapes.h"
@@ -109,6 +115,61 @@ TEST_F(MeshFiles, TheKhronosValidatorFindsNoErrorInTheGlb) {
   EXPECT_EQ(status, 0) << out;
   EXPECT_NE(out.find("errors 0"), std::string::npos) << out;
   EXPECT_NE(out.find("vertex colours true"), std::string::npos) << out;
+}
+
+// The floats of the accessor of `attribute` in a GLB's first primitive, read from its chunks.
+std::vector<float> glb_floats(const fs::path& path, const std::string& attribute,
+                              nlohmann::json* doc) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  uint32_t json_length = 0;
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  *doc = nlohmann::json::parse(bytes.substr(20, json_length));
+  const size_t bin = 20 + json_length + 8;  // the BIN chunk's data, after its header
+  const nlohmann::json& accessor =
+      (*doc)["accessors"][(*doc)["meshes"][0]["primitives"][0]["attributes"][attribute].get<int>()];
+  const nlohmann::json& view = (*doc)["bufferViews"][accessor["bufferView"].get<int>()];
+  const size_t offset = bin + view.value("byteOffset", 0) + accessor.value("byteOffset", 0);
+  const size_t count = accessor["count"].get<size_t>() * (accessor["type"] == "VEC2" ? 2 : 3);
+  std::vector<float> values(count);
+  std::memcpy(values.data(), bytes.data() + offset, count * sizeof(float));
+  return values;
+}
+
+TEST_F(MeshFiles, ATexturedGlbEmbedsItsAtlasWithTheCornersWhereTheyWere) {
+  mesh::ColorView view;  // from +z, 200 mm away, the sphere's top in a 200 x 200 image
+  view.projection << 400, 0, -100, 100 * 200 + 100 * 60, 0, -400, -100, 100 * 200 + 100 * 60, 0, 0,
+      -1, 260;
+  view.image = cv::Mat(200, 200, CV_8UC3);
+  cv::randu(view.image, 0, 255);
+  const mesh::TexturedMesh textured = mesh::texture_atlas(*sphere_, {view});
+  ASSERT_GT(textured.faces_from_views, 0u);
+  const fs::path path = *dir_ / "textured.glb";
+  mesh::write_textured_glb(textured, path);
+  nlohmann::json doc;
+  const std::vector<float> uv = glb_floats(path, "TEXCOORD_0", &doc);
+  ASSERT_EQ(uv.size(), 2 * textured.uv.size());
+  // glTF's texture coordinates count from the image's top left, as the atlas's do.
+  for (size_t i = 0; i < textured.uv.size(); i += 97) {
+    EXPECT_NEAR(uv[2 * i], textured.uv[i].x(), 1e-6) << i;
+    EXPECT_NEAR(uv[2 * i + 1], textured.uv[i].y(), 1e-6) << i;
+  }
+  ASSERT_EQ(doc["images"].size(), 1u) << doc.dump();
+  EXPECT_EQ(doc["images"][0]["mimeType"], "image/jpeg");
+  EXPECT_TRUE(doc["images"][0].contains("bufferView")) << "the atlas is not embedded";
+  EXPECT_TRUE(doc["materials"][0]["pbrMetallicRoughness"].contains("baseColorTexture"));
+  EXPECT_FALSE(doc["meshes"][0]["primitives"][0]["attributes"].contains("COLOR_0"));
+  const mesh::Topology back = mesh::topology(mesh::welded(mesh::read_mesh(path)));
+  EXPECT_EQ(back.triangles, sphere_->triangles.size());
+  EXPECT_TRUE(back.watertight());
+
+  const fs::path validator = SCANNER_GLTF_VALIDATOR;
+  if (!fs::is_regular_file(validator / "index.js") || !util::find_program("node")) {
+    GTEST_SKIP() << "the glTF validator or node is missing: " << validator;
+  }
+  const auto [status, out] = run("node", {SCANNER_GLB_SCRIPT, validator.string(), path.string()});
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("errors 0"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -105,7 +105,7 @@ TEST(Metrics, JsonFileCarriesEveryFigure) {
   const Synthetic s = synthetic();
   const evaluation::Metrics m = evaluation::compute_metrics(s.input, s.result, &s.reference);
   sfm_test::TempDir dir("sfm-metrics");
-  pipeline::write_metrics_json({m, {}, {}, {}}, dir.path() / "metrics.json");
+  pipeline::write_metrics_json({m, {}, {}, {}, {}}, dir.path() / "metrics.json");
   std::ifstream in(dir.path() / "metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j.at("mode"), "incremental");

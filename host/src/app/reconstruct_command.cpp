@@ -75,6 +75,8 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
                 "No mesh (by default mesh.stl, .glb, .obj and .ply from the cleaned cloud)");
   sub->add_flag("--open-bottom", command->open_bottom,
                 "Leave the mesh's unseen underside open to Poisson, not flat at the platter");
+  sub->add_flag("--texture", command->texture,
+                "mesh.glb with a texture atlas from the photographs instead of vertex colours");
   sub->add_flag("!--keep-platter", command->remove_platter,
                 "Keep the turntable's platter in a scan's cloud (it is cut by default)");
   sub->add_flag("--keep-workspace", command->keep_workspace,

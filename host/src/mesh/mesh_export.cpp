@@ -7,6 +7,9 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -87,18 +90,68 @@ std::unique_ptr<aiScene> make_scene(const cloud::TriangleMesh& mesh, float scale
   return scene;
 }
 
+// `scene` written in `format`; throws naming `path` with assimp's reason.
+void export_scene(const aiScene& scene, MeshFormat format, const fs::path& path) {
+  Assimp::Exporter exporter;
+  if (exporter.Export(&scene, assimp_id(format), path.string()) != aiReturn_SUCCESS) {
+    throw std::runtime_error(path.string() + ": cannot be written (" + exporter.GetErrorString() +
+                             ")");
+  }
+}
+
 }  // namespace
 
 void write_mesh(const cloud::TriangleMesh& mesh, MeshFormat format, const fs::path& path,
                 double metres_per_unit) {
   if (mesh.triangles.empty()) throw std::runtime_error(path.string() + ": the mesh is empty");
   const float scale = format == MeshFormat::kGlb ? float(metres_per_unit) : 1.0f;
-  const std::unique_ptr<aiScene> scene = make_scene(mesh, scale);
-  Assimp::Exporter exporter;
-  if (exporter.Export(scene.get(), assimp_id(format), path.string()) != aiReturn_SUCCESS) {
-    throw std::runtime_error(path.string() + ": cannot be written (" + exporter.GetErrorString() +
-                             ")");
+  export_scene(*make_scene(mesh, scale), format, path);
+}
+
+void write_textured_glb(const TexturedMesh& textured, const fs::path& path,
+                        double metres_per_unit) {
+  const cloud::TriangleMesh& welded = textured.mesh;
+  if (welded.triangles.empty()) throw std::runtime_error(path.string() + ": the mesh is empty");
+  // One vertex per corner, with the welded mesh's normal there: the faces stay smooth.
+  cloud::TriangleMesh corners;
+  corners.vertices.reserve(3 * welded.triangles.size());
+  for (const Eigen::Vector3i& f : welded.triangles) {
+    const int first = int(corners.vertices.size());
+    for (int k = 0; k < 3; ++k) corners.vertices.push_back(welded.vertices[size_t(f[k])]);
+    corners.triangles.emplace_back(first, first + 1, first + 2);
   }
+  const std::unique_ptr<aiScene> scene = make_scene(corners, float(metres_per_unit));
+  aiMesh& m = *scene->mMeshes[0];
+  const std::vector<Eigen::Vector3f> normals = vertex_normals(welded);
+  m.mTextureCoords[0] = new aiVector3D[m.mNumVertices];
+  m.mNumUVComponents[0] = 2;
+  for (size_t t = 0; t < welded.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const size_t v = 3 * t + size_t(k);
+      const Eigen::Vector3f& n = normals[size_t(welded.triangles[t][k])];
+      m.mNormals[v] = aiVector3D(n.x(), n.y(), n.z());
+      // assimp counts v from the image's bottom, glTF from its top: its exporter flips it back.
+      m.mTextureCoords[0][v] = aiVector3D(textured.uv[v].x(), 1 - textured.uv[v].y(), 0);
+    }
+  }
+  std::vector<uchar> jpeg;
+  if (!cv::imencode(".jpg", textured.atlas, jpeg, {cv::IMWRITE_JPEG_QUALITY, 90})) {
+    throw std::runtime_error(path.string() + ": the texture atlas cannot be encoded");
+  }
+  // An embedded, compressed texture: mHeight 0 and mWidth its size in bytes (assimp's rule);
+  // the scene frees pcData with delete[].
+  auto* texture = new aiTexture;
+  texture->mWidth = unsigned(jpeg.size());
+  texture->mHeight = 0;
+  std::strncpy(texture->achFormatHint, "jpg", sizeof texture->achFormatHint - 1);
+  texture->pcData = new aiTexel[(jpeg.size() + sizeof(aiTexel) - 1) / sizeof(aiTexel)];
+  std::memcpy(texture->pcData, jpeg.data(), jpeg.size());
+  scene->mNumTextures = 1;
+  scene->mTextures = new aiTexture* [1] { texture };
+  const aiString embedded("*0");
+  scene->mMaterials[0]->AddProperty(&embedded, AI_MATKEY_TEXTURE(aiTextureType_DIFFUSE, 0));
+  scene->mMaterials[0]->AddProperty(&embedded, AI_MATKEY_TEXTURE(aiTextureType_BASE_COLOR, 0));
+  export_scene(*scene, MeshFormat::kGlb, path);
 }
 
 cloud::TriangleMesh read_mesh(const fs::path& path, double metres_per_unit) {

@@ -10,6 +10,7 @@
 #include "mesh/flat_bottom.h"
 #include "mesh/mesh_export.h"
 #include "mesh/simplify.h"
+#include "mesh/texture_atlas.h"
 #include "mesh/trim.h"
 #include "mesh/vertex_colors.h"
 #include "mesh/view_colors.h"
@@ -130,11 +131,9 @@ MeshResult run_mesh_stage(const DenseResult& dense, const fs::path& workspace,
   }
   if (dense.frame && !options.open_bottom) mesh::flatten_below_top(print);
   mesh::color_from_cloud(print, points);
-  if (options.colors_from_views) {
-    std::vector<mesh::ColorView> photos;
-    for (const DenseView& view : views) photos.push_back({view.projection, view.image});
-    result.colored_from_views = mesh::color_from_views(print, photos);
-  }
+  std::vector<mesh::ColorView> photos;
+  for (const DenseView& view : views) photos.push_back({view.projection, view.image});
+  if (options.colors_from_views) result.colored_from_views = mesh::color_from_views(print, photos);
   result.topology = mesh::topology(print);
 
   const double metres = dense.frame ? 0.001 : 1.0;
@@ -147,7 +146,14 @@ MeshResult run_mesh_stage(const DenseResult& dense, const fs::path& workspace,
   mesh::write_mesh(print, mesh::MeshFormat::kPly, result.ply);
   const cloud::TriangleMesh web = mesh::simplified(print, options.web_triangles);
   result.web_triangles = web.triangles.size();
-  mesh::write_mesh(web, mesh::MeshFormat::kGlb, result.glb, metres);
+  if (options.texture && !photos.empty()) {
+    const mesh::TexturedMesh textured = mesh::texture_atlas(web, photos);
+    result.textured_faces = textured.faces_from_views;
+    result.atlas_size = {textured.atlas.cols, textured.atlas.rows};
+    mesh::write_textured_glb(textured, result.glb, metres);
+  } else {
+    mesh::write_mesh(web, mesh::MeshFormat::kGlb, result.glb, metres);
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -5,12 +5,13 @@
 // underside closed flat at the platter's top (mesh/flat_bottom.h), the largest part kept and its
 // holes closed, colours from the best views (mesh/view_colors.h; the cloud's where none sees
 // it); then mesh.stl, mesh.obj (+ .mtl) and mesh.ply at full detail and mesh.glb simplified for
-// the web.
+// the web (with a texture atlas instead of colours when asked).
 #pragma once
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "mesh/poisson.h"
 #include "mesh/topology.h"
@@ -30,6 +31,9 @@ struct MeshOptions {
   double unsupported_spacings = 8;
   mesh::HullOptions hull;
   bool colors_from_views = true;  // else the cloud's colours alone
+  // mesh.glb with a texture atlas from the photographs (mesh/texture_atlas.h) instead of vertex
+  // colours; the other files keep their vertex colours.
+  bool texture = false;
 };
 
 struct MeshResult {
@@ -38,13 +42,15 @@ struct MeshResult {
   double spacing = 0;       // the cloud's point spacing, in `units`
   mesh::Topology topology;  // of the print mesh (mesh.stl)
   size_t web_triangles = 0;
-  size_t bottom_points = 0;          // laid under the foot
-  size_t unsupported_vertices = 0;   // trimmed: no point near
-  size_t hull_views = 0;             // views with a mask that judged the visual hull
-  size_t outside_hull_vertices = 0;  // trimmed: outside it
-  bool trim_undone = false;          // the trim left the surface open: the untrimmed one kept
-  size_t colored_from_views = 0;     // vertices whose colour came from the photographs
-  size_t holes_closed = 0;           // cracks in Poisson's surface and the trims, closed
+  size_t bottom_points = 0;              // laid under the foot
+  size_t unsupported_vertices = 0;       // trimmed: no point near
+  size_t hull_views = 0;                 // views with a mask that judged the visual hull
+  size_t outside_hull_vertices = 0;      // trimmed: outside it
+  bool trim_undone = false;              // the trim left the surface open: the untrimmed one kept
+  size_t colored_from_views = 0;         // vertices whose colour came from the photographs
+  size_t holes_closed = 0;               // cracks in Poisson's surface and the trims, closed
+  size_t textured_faces = 0;             // with a texture: faces whose picture came from a view
+  std::pair<int, int> atlas_size{0, 0};  // with a texture: the atlas's width and height
   std::filesystem::path stl, glb, obj, ply;
   double seconds = 0;
 };

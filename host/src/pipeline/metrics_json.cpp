@@ -56,7 +56,14 @@ json dense_json(const DenseResult& r) {
 
 json mesh_json(const MeshResult& m) {
   const mesh::Topology& t = m.topology;
+  json texture = nullptr;
+  if (m.atlas_size.first > 0) {
+    texture = {{"faces_from_views", m.textured_faces},
+               {"atlas_width", m.atlas_size.first},
+               {"atlas_height", m.atlas_size.second}};
+  }
   return {{"units", m.units},
+          {"texture", texture},
           {"poisson_depth", m.depth},
           {"point_spacing", m.spacing},
           {"bottom_points", m.bottom_points},

@@ -270,6 +270,7 @@ int run_reconstruct(const ReconstructCommand& command, std::ostream& out, std::o
         stage_name = "mesh";
         MeshOptions mesh;
         mesh.open_bottom = command.open_bottom;
+        mesh.texture = command.texture;
         mesh.poisson.threads = command.threads > 0 ? command.threads : 0;
         metrics.mesh = run_mesh_stage(*metrics.dense, stage.workspace, mesh);
         print_mesh(*metrics.mesh, out);

@@ -35,6 +35,7 @@ struct ReconstructCommand {
   bool dense = true;
   bool mesh = true;            // the mesh stage after the dense one (--no-mesh)
   bool open_bottom = false;    // leave the mesh's unseen underside as Poisson closes it
+  bool texture = false;        // mesh.glb with a texture atlas from the photographs
   bool remove_platter = true;  // cut the platter from a scan folder's cloud (--keep-platter)
   int dense_image_size = 640;  // longest side of the dense images (0: as captured)
   float dbscan_eps = 0;        // 0: automatic, from the k-distance curve

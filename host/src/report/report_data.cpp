@@ -161,6 +161,11 @@ ReportData read_report_data(const fs::path& input, const fs::path& workspace) {
       data.glb = util::read_text(glb, util::kMaxImageBytes);
       data.mesh = mesh::read_mesh(glb, data.frame ? 0.001 : 1.0);
     });
+    // A textured mesh.glb has no vertex colours; the print mesh (mesh.ply) has them.
+    const fs::path ply = workspace / "mesh.ply";
+    if (data.mesh && data.mesh->colors.empty() && fs::is_regular_file(ply)) {
+      attempt(data, "mesh.ply", [&] { data.mesh = mesh::read_mesh(ply); });
+    }
   }
   return data;
 }

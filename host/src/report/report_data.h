@@ -60,7 +60,9 @@ struct ReportData {
   std::optional<cloud::PointCloud> cloud;   // cloud.ply in the report's frame
   cloud::PointCloud sparse_points;          // the sparse model's, in the report's frame
   std::optional<std::string> glb;           // mesh.glb's bytes (already in the platter frame)
-  std::optional<cloud::TriangleMesh> mesh;  // mesh.glb read, in the report's frame and units
+  // mesh.glb read (mesh.ply when the GLB is textured: it has the vertex colours), in the
+  // report's frame and units: what spin.webp draws.
+  std::optional<cloud::TriangleMesh> mesh;
   std::vector<std::string> problems;        // pieces that could not be read, and why
 };
 

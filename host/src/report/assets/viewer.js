@@ -234,12 +234,18 @@
         mesh.scale.setScalar(data.glb_units_per_metre);
         mesh.traverse(function (o) {
           if (!o.isMesh) return;
+          // Photographs' colours as they are, as the points and vertex colours are drawn (no
+          // sRGB decoding, since the output is not encoded either).
+          if (o.material.map) {
+            o.material.map.encoding = THREE.LinearEncoding;
+            o.material.needsUpdate = true;
+          }
           var g = o.geometry;
           selftest.meshTriangles += (g.index ? g.index.count : g.attributes.position.count) / 3;
         });
         scene.add(mesh);
-        show(cloud ? 'cloud' : 'mesh');
         if (!cloud) document.querySelector('input[name=show][value=mesh]').checked = true;
+        show(document.querySelector('input[name=show]:checked').value);
         renderer.render(scene, camera);
         selftest.ready = true;
         publish();
