@@ -63,7 +63,7 @@ struct ReportData {
   // mesh.glb read (mesh.ply when the GLB is textured: it has the vertex colours), in the
   // report's frame and units: what spin.webp draws.
   std::optional<cloud::TriangleMesh> mesh;
-  std::vector<std::string> problems;        // pieces that could not be read, and why
+  std::vector<std::string> problems;  // pieces that could not be read, and why
 };
 
 // Reads everything there is. Throws std::runtime_error only when `workspace` is not a folder or
