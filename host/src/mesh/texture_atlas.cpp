@@ -18,15 +18,6 @@ struct Choice {
   int view = -1;
 };
 
-// Sharpness as view_colors.cpp measures it: the Laplacian's magnitude over a few pixels.
-cv::Mat sharpness(const cv::Mat& image) {
-  cv::Mat gray, laplacian, magnitude;
-  cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  cv::Laplacian(gray, laplacian, CV_32F);
-  cv::blur(cv::abs(laplacian), magnitude, {7, 7});
-  return magnitude;
-}
-
 cv::Vec3b bilinear(const cv::Mat& image, double x, double y) {
   x = std::clamp(x - 0.5, 0.0, image.cols - 1.001);  // pixel centres at +0.5
   y = std::clamp(y - 0.5, 0.0, image.rows - 1.001);
@@ -55,7 +46,7 @@ TexturedMesh texture_atlas(const cloud::TriangleMesh& mesh, const std::vector<Co
     cv::Mat depth;  // the nearest depth within a pixel, as view_colors.cpp takes it
     cv::erode(depth_buffer(mesh, view.projection, view.image.cols, view.image.rows), depth,
               cv::Mat::ones(3, 3, CV_8U));
-    const cv::Mat sharp = sharpness(view.image);
+    const cv::Mat sharp = image_sharpness(view.image);
     const Eigen::Vector3d centre =
         -view.projection.leftCols<3>().inverse() * view.projection.col(3);
     for (size_t t = 0; t < faces; ++t) {

@@ -26,21 +26,20 @@ std::vector<Eigen::Vector3d> vertex_normals(const cloud::TriangleMesh& mesh) {
   return normals;
 }
 
-// The local sharpness of an image: the Laplacian's magnitude, averaged over a few pixels.
-cv::Mat sharpness(const cv::Mat& image) {
-  cv::Mat gray, laplacian, magnitude;
-  cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  cv::Laplacian(gray, laplacian, CV_32F);
-  cv::blur(cv::abs(laplacian), magnitude, {7, 7});
-  return magnitude;
-}
-
 struct Candidate {
   double score = 0;
   cv::Vec3b bgr;
 };
 
 }  // namespace
+
+cv::Mat image_sharpness(const cv::Mat& bgr) {
+  cv::Mat gray, laplacian, magnitude;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::Laplacian(gray, laplacian, CV_32F);
+  cv::blur(cv::abs(laplacian), magnitude, {7, 7});
+  return magnitude;
+}
 
 size_t color_from_views(cloud::TriangleMesh& mesh, const std::vector<ColorView>& views,
                         const ViewColorOptions& options) {
@@ -57,7 +56,7 @@ size_t color_from_views(cloud::TriangleMesh& mesh, const std::vector<ColorView>&
     cv::Mat depth;
     cv::erode(depth_buffer(mesh, view.projection, view.image.cols, view.image.rows), depth,
               cv::Mat::ones(3, 3, CV_8U));
-    const cv::Mat sharp = sharpness(view.image);
+    const cv::Mat sharp = image_sharpness(view.image);
     // The camera's centre: where the projection's null space is.
     const Eigen::Matrix3d m = view.projection.leftCols<3>();
     const Eigen::Vector3d centre = -m.inverse() * view.projection.col(3);

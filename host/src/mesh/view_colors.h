@@ -24,6 +24,10 @@ struct ViewColorOptions {
   double depth_slack = 0.01;  // a vertex is seen when within this share of the nearest depth
 };
 
+// The local sharpness of a photograph (CV_32F): the Laplacian's magnitude averaged over 7x7
+// pixels. A shot blurred by the platter's motion scores low where a still one scores high.
+cv::Mat image_sharpness(const cv::Mat& bgr);
+
 // Sets the colour of each vertex that some view sees (in front of it, unoccluded in the mesh's
 // own depth, facing it) from the best views; the others keep theirs (mesh.colors is filled with
 // grey first when empty). Returns how many vertices were coloured from the views.

@@ -10,6 +10,7 @@
 
 #include "report/assets.h"
 #include "report/contact_sheet.h"
+#include "report/json_field.h"
 #include "report/svg_chart.h"
 #include "util/base64.h"
 
@@ -17,11 +18,6 @@ namespace report {
 using nlohmann::json;
 
 namespace {
-
-const json& at(const json& object, const char* key) {
-  static const json null;
-  return object.is_object() && object.contains(key) ? object[key] : null;
-}
 
 // A script's text made safe inside <script>: no "</script" can end it early (outside a string
 // or a regular expression, JavaScript has no "</script"; inside, "<\/" means the same).
@@ -93,8 +89,8 @@ std::string ring_plot(const ReportData& data) {
     radius += cameras.points.back().norm();
   }
   radius /= double(data.views.size());
-  const json& ring = at(data.metrics, "ring");
-  if (data.frame && at(ring, "radius").is_number())
+  const json& ring = field(data.metrics, "ring");
+  if (data.frame && field(ring, "radius").is_number())
     radius = ring["radius"].get<double>() / data.frame->unit_mm;
   Series fitted{"fitted ring", "#2ca02c", {}, false, {}};
   for (int i = 0; i <= 120; ++i) {
@@ -109,10 +105,10 @@ std::string ring_plot(const ReportData& data) {
 }
 
 std::string funnel_plot(const json& metrics) {
-  const json& dense = at(metrics, "dense");
+  const json& dense = field(metrics, "dense");
   if (!dense.is_object()) return {};
   std::vector<Bar> bars{{"fused", double(dense.value("fused_points", 0)), ""}};
-  for (const json& step : at(dense, "cleanup"))
+  for (const json& step : field(dense, "cleanup"))
     bars.push_back(
         {"after " + step.value("step", std::string()), double(step.value("points_after", 0)), ""});
   return bar_chart({"plot-funnel", "Cleanup: points after each step"}, bars);
@@ -141,11 +137,11 @@ std::string track_plot(const ReportData& data) {
 
 std::string time_plot(const json& metrics) {
   std::vector<Bar> bars;
-  for (const json& stage : at(metrics, "stages"))
+  for (const json& stage : field(metrics, "stages"))
     bars.push_back({stage.value("name", std::string()), stage.value("seconds", 0.0), ""});
-  for (const json& stage : at(at(metrics, "dense"), "stages"))
+  for (const json& stage : field(field(metrics, "dense"), "stages"))
     bars.push_back({stage.value("name", std::string()), stage.value("seconds", 0.0), ""});
-  const json& mesh = at(metrics, "mesh");
+  const json& mesh = field(metrics, "mesh");
   if (mesh.is_object()) bars.push_back({"mesh", mesh.value("seconds", 0.0), ""});
   if (bars.empty()) return {};
   for (Bar& bar : bars) bar.text = fmt::format("{:.1f} s", bar.value);
