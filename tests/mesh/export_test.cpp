@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -136,6 +137,26 @@ std::vector<float> glb_floats(const fs::path& path, const std::string& attribute
   return values;
 }
 
+// Where the GLB's scene node sends the platter's axis (+z): its matrix is column-major.
+Eigen::Vector3d up_in_gltf(const nlohmann::json& doc) {
+  const nlohmann::json& node = doc["nodes"][doc["scenes"][0]["nodes"][0].get<int>()];
+  if (!node.contains("matrix")) return Eigen::Vector3d::UnitZ();
+  return {node["matrix"][8].get<double>(), node["matrix"][9].get<double>(),
+          node["matrix"][10].get<double>()};
+}
+
+TEST_F(MeshFiles, GlbStandsOnGltfsUpWithItsVerticesInThePlatterFrame) {
+  const fs::path path = *dir_ / "up.glb";
+  mesh::write_mesh(*sphere_, mesh::MeshFormat::kGlb, path);
+  nlohmann::json doc;
+  const std::vector<float> positions = glb_floats(path, "POSITION", &doc);
+  EXPECT_TRUE(up_in_gltf(doc).isApprox(Eigen::Vector3d::UnitY())) << up_in_gltf(doc).transpose();
+  // The vertices themselves are as written (metres, z up): the sphere's top is at 60 mm in z.
+  float top = -1;
+  for (size_t i = 2; i < positions.size(); i += 3) top = std::max(top, positions[i]);
+  EXPECT_NEAR(top, 0.060, 0.002);
+}
+
 TEST_F(MeshFiles, ATexturedGlbEmbedsItsAtlasWithTheCornersWhereTheyWere) {
   mesh::ColorView view;  // from +z, 200 mm away, the sphere's top in a 200 x 200 image
   view.projection << 400, 0, -100, 100 * 200 + 100 * 60, 0, -400, -100, 100 * 200 + 100 * 60, 0, 0,
@@ -159,6 +180,7 @@ TEST_F(MeshFiles, ATexturedGlbEmbedsItsAtlasWithTheCornersWhereTheyWere) {
   EXPECT_TRUE(doc["images"][0].contains("bufferView")) << "the atlas is not embedded";
   EXPECT_TRUE(doc["materials"][0]["pbrMetallicRoughness"].contains("baseColorTexture"));
   EXPECT_FALSE(doc["meshes"][0]["primitives"][0]["attributes"].contains("COLOR_0"));
+  EXPECT_TRUE(up_in_gltf(doc).isApprox(Eigen::Vector3d::UnitY()));
   const mesh::Topology back = mesh::topology(mesh::welded(mesh::read_mesh(path)));
   EXPECT_EQ(back.triangles, sphere_->triangles.size());
   EXPECT_TRUE(back.watertight());

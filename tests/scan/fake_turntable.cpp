@@ -184,6 +184,7 @@ void FakeTurntable::execute(const proto::Line& line) {
   }
   if (verb == "MOVE" || verb == "HOME") {
     if (spin_deg_s_ != 0) return reply("err", line, "code=12 msg=wrong_state");
+    if (commands_ - 1 == busy_at_command) return reply("err", line, "code=10 msg=busy");
     if (verb == "HOME" && !has_home_switch) return reply("err", line, "code=14 msg=not_supported");
     const proto::Field* deg = line.find(PROTO_STR("deg"));
     int32_t mdeg = 0;

@@ -32,6 +32,9 @@ class FakeTurntable : public serial::ByteStream {
   // A damaged byte turned into `!` right after this MOVE or SPIN (0-based command count): the
   // motion waits in a feed hold, reported by STATUS, until `~` arrives.
   int hold_at_command = -1;
+  // This MOVE (0-based command count) is refused `busy` (10), as when the board's motion queue is
+  // still full: the protocol says to send it again after the motion ends.
+  int busy_at_command = -1;
   bool has_home_switch = true;
   // The e-stop is pressed once this MOVE or HOME (0-based) is accepted: the motion stops,
   // `@alarm code=1 msg=estop` comes instead of `@done`, motion is refused (11) until CLEAR.

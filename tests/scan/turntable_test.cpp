@@ -114,6 +114,21 @@ TEST(Turntable, UnaskedFeedHoldIsResumed) {
   EXPECT_NE(log.text().find("feed hold nobody asked for"), std::string::npos) << log.text();
 }
 
+// `busy` (the motion queue full, as when a move the host counted done is still running): the
+// host waits for the board to be idle and sends the MOVE again, once.
+TEST(Turntable, BusyBoardIsWaitedForAndTheMoveSentAgain) {
+  fakes::FakeTurntable board;
+  board.busy_at_command = 3;  // INFO, SESSION, the first MOVE, then this one
+  LogCapture log;
+  capture::Turntable turntable(fakes::fake_link(board), fast());
+  turntable.connect();
+  turntable.move_to(10);
+  EXPECT_NEAR(turntable.move_to(20), 20, 1e-9);
+  EXPECT_NEAR(board.true_angle(), 20, 1e-9);
+  EXPECT_EQ(board.moves_executed(), 2) << "the refused MOVE is not counted as made";
+  EXPECT_NE(log.text().find("motion queue is full"), std::string::npos) << log.text();
+}
+
 TEST(Turntable, VanishedPortIsReopenedAndTheMoveRepeated) {
   fakes::FakeTurntable board;
   board.vanish_at_command = 3;  // the second MOVE

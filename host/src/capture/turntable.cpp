@@ -322,6 +322,12 @@ double Turntable::move_to(double deg) {
     } catch (const serial::PortVanished&) {
       last_problem = "the port vanished";
       pending = Recovery::kReconnect;
+    } catch (const board::BoardError& e) {
+      // The protocol's answer to `busy`: send it again once the motion has ended.
+      if (e.code() != static_cast<int>(proto::Error::kBusy)) throw;
+      last_problem = "its motion queue was full";
+      spdlog::warn("{}: the board's motion queue is full; waiting for it to finish", e.what());
+      wait_idle();
     }
   }
   throw board::ProtocolError("the turntable did not reach " + milli(deg) + "° (" + last_problem +

@@ -90,6 +90,16 @@ std::unique_ptr<aiScene> make_scene(const cloud::TriangleMesh& mesh, float scale
   return scene;
 }
 
+// glTF's up is +y; the platter frame's is +z. The root node turns one into the other (a quarter
+// turn about x), so that Blender and model-viewer stand the object up, while the vertices stay
+// in the platter frame for every reader that takes a mesh's vertices as they are.
+void make_y_up(aiScene& scene) {
+  scene.mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 0,   // x stays
+                                                 0, 0, 1, 0,   // y is the frame's z
+                                                 0, -1, 0, 0,  // z is the frame's -y
+                                                 0, 0, 0, 1);
+}
+
 // `scene` written in `format`; throws naming `path` with assimp's reason.
 void export_scene(const aiScene& scene, MeshFormat format, const fs::path& path) {
   Assimp::Exporter exporter;
@@ -105,7 +115,9 @@ void write_mesh(const cloud::TriangleMesh& mesh, MeshFormat format, const fs::pa
                 double metres_per_unit) {
   if (mesh.triangles.empty()) throw std::runtime_error(path.string() + ": the mesh is empty");
   const float scale = format == MeshFormat::kGlb ? float(metres_per_unit) : 1.0f;
-  export_scene(*make_scene(mesh, scale), format, path);
+  const std::unique_ptr<aiScene> scene = make_scene(mesh, scale);
+  if (format == MeshFormat::kGlb) make_y_up(*scene);
+  export_scene(*scene, format, path);
 }
 
 void write_textured_glb(const TexturedMesh& textured, const fs::path& path,
@@ -123,6 +135,7 @@ void write_textured_glb(const TexturedMesh& textured, const fs::path& path,
   const std::unique_ptr<aiScene> scene = make_scene(corners, float(metres_per_unit));
   aiMesh& m = *scene->mMeshes[0];
   const std::vector<Eigen::Vector3f> normals = vertex_normals(welded);
+  make_y_up(*scene);
   m.mTextureCoords[0] = new aiVector3D[m.mNumVertices];
   m.mNumUVComponents[0] = 2;
   for (size_t t = 0; t < welded.triangles.size(); ++t) {

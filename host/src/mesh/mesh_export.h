@@ -14,8 +14,9 @@ namespace mesh {
 enum class MeshFormat { kStl, kGlb, kObj, kPly };
 
 // Writes `mesh` (millimetres, or model units) to `path`. glTF counts in metres, so a GLB is
-// written at `metres_per_unit` (0.001 for millimetres). OBJ also writes the MTL beside it.
-// Throws std::runtime_error with assimp's reason when the file cannot be written.
+// written at `metres_per_unit` (0.001 for millimetres); and its up is +y, so a GLB's root node
+// turns the mesh's +z (the platter's axis) to +y, its vertices as they are. OBJ also writes the MTL
+// beside it. Throws std::runtime_error with assimp's reason when the file cannot be written.
 void write_mesh(const cloud::TriangleMesh& mesh, MeshFormat format,
                 const std::filesystem::path& path, double metres_per_unit = 0.001);
 

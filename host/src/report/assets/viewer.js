@@ -232,6 +232,9 @@
       new THREE.GLTFLoader().parse(decode(data.glb).buffer, '', function (gltf) {
         mesh = gltf.scene;
         mesh.scale.setScalar(data.glb_units_per_metre);
+        // The GLB stands on glTF's +y (its root node turns the platter's axis to it); this view
+        // stands on +z: a quarter turn back about x.
+        mesh.rotation.x = Math.PI / 2;
         mesh.traverse(function (o) {
           if (!o.isMesh) return;
           // Photographs' colours as they are, as the points and vertex colours are drawn (no
