@@ -7,7 +7,9 @@
 
 #include <fstream>
 #include <regex>
+#include <sstream>
 
+#include "pipeline/reconstruction.h"
 #include "report/html_page.h"
 #include "report/report.h"
 #include "report/report_data.h"
@@ -314,6 +316,25 @@ TEST(ReportData, ABrokenPieceIsNamedAndTheReportStillWritten) {
   EXPECT_NE(html.find("<li>could not read cloud.ply: "), std::string::npos);
   EXPECT_EQ(count_of(html, "<figure class=\"shot"), 2u);
   EXPECT_EQ(count_of(html, "src=\"data:image/jpeg;base64,"), 2u);
+}
+
+// A run refused for its input (here a JPEG cut short) writes nothing into the workspace an
+// earlier run left: its metrics.json and report stay.
+TEST(FailureRecord, ARunRefusedForItsInputLeavesTheEarlierWorkspaceAsItWas) {
+  BrokenWorkspace w;
+  std::ofstream(w.root / "images" / "b.jpg", std::ios::trunc) << "\xff\xd8 not the rest";
+  std::ofstream(w.root / "ws" / "report.html") << "the earlier report";
+  pipeline::ReconstructCommand command;
+  command.input = w.root / "images";
+  command.out = w.root / "ws";
+  std::ostringstream out, err;
+  ASSERT_EQ(pipeline::run_reconstruct(command, out, err), 1) << out.str();
+  EXPECT_NE(err.str().find("b.jpg"), std::string::npos) << err.str();
+  std::ifstream metrics(w.root / "ws" / "metrics.json");
+  EXPECT_EQ(json::parse(metrics)["mode"], "incremental") << "metrics.json was rewritten";
+  std::ifstream report(w.root / "ws" / "report.html");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>()),
+            "the earlier report");
 }
 
 TEST(ReportData, NoWorkspaceIsAnError) {

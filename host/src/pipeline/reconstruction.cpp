@@ -219,12 +219,13 @@ fs::path default_profile() {
 
 namespace {
 
-// The workspace a failed run wrote into, when it got as far as claiming one (else nothing of it
-// is scanhost's to write).
+// The workspace a failed run wrote into, when it got as far as claiming one: its input could be
+// read and the workspace is scanhost's. A run refused for its input (a corrupt image, say) leaves
+// the workspace of an earlier run as it was.
 std::optional<fs::path> claimed_workspace(const ReconstructCommand& command) {
   try {
-    const fs::path ws =
-        workspace_for(command.input, fs::is_regular_file(command.input / "scan.json"), command.out);
+    const scanfolder::ScanInput input = open_with_angles(command.input, command.angles);
+    const fs::path ws = workspace_for(command.input, input.is_scan_folder, command.out);
     if (fs::is_regular_file(ws / kWorkspaceMarker)) return ws;
   } catch (const std::exception&) {
   }
