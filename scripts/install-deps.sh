@@ -13,6 +13,8 @@ packages=(
   libserialport-dev libgpiod-dev libgphoto2-dev
   # vision and reconstruction
   libopencv-dev libjpeg-dev colmap libpcl-dev libeigen3-dev libnanoflann-dev libtbb-dev
+  # the turntable bundle adjustment
+  libceres-dev
   # meshes: the files (STL, GLB, OBJ, PLY) and the web copy's simplification
   libassimp-dev libmeshoptimizer-dev
   # the report: three.js, inlined into report.html at build time; its animated WebP

@@ -1,6 +1,6 @@
 # Structure from motion: unit tests (fast) and COLMAP runs on the Middlebury rings (label e2e).
 add_executable(sfm_tests
-  turntable_test.cpp masks_test.cpp colmap_test.cpp metrics_test.cpp)
+  turntable_test.cpp turntable_adjustment_test.cpp masks_test.cpp colmap_test.cpp metrics_test.cpp)
 target_link_libraries(sfm_tests PRIVATE scanhost_pipeline GTest::gtest_main)
 # Three of them run COLMAP's model_converter or feature_extractor.
 scanner_gtest(sfm_tests unit

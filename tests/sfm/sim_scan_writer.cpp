@@ -13,7 +13,7 @@
 namespace sfm_test {
 namespace {
 
-constexpr double kCameraDistanceMm = 480, kCameraHeightMm = 160;
+constexpr double kCameraDistanceMm = 480, kCameraHeightMm = 160, kAimHeightMm = 70;
 
 }  // namespace
 
@@ -32,7 +32,8 @@ SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& 
   }
   sim::PinholeCamera camera =
       sim::PinholeCamera().resized(scan_options.width, scan_options.width * 3 / 4);
-  camera.world_from_camera = sim::turntable_camera_pose(kCameraDistanceMm, kCameraHeightMm, 70);
+  camera.world_from_camera =
+      sim::turntable_camera_pose(kCameraDistanceMm, kCameraHeightMm, kAimHeightMm);
   std::filesystem::create_directories(root / "images");
   std::ofstream journal(root / "journal.jsonl");
   SimScan scan;
@@ -84,6 +85,7 @@ SimScan write_sim_scan(const std::filesystem::path& root, const SimScanOptions& 
   // The machine as `scanhost scan` records it: the platter cut finds the platter from this.
   const nlohmann::json machine = {{"camera_distance_mm", kCameraDistanceMm},
                                   {"camera_height_mm", kCameraHeightMm},
+                                  {"camera_aim_height_mm", kAimHeightMm},
                                   {"platter_diameter_mm", options.platter_diameter_mm}};
   std::ofstream(root / "scan.json") << nlohmann::json{
       {"format", 2},

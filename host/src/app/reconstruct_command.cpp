@@ -62,6 +62,9 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
                 "Extract features everywhere, not only on the object");
   sub->add_flag("!--mapper-poses", command->ring_poses,
                 "Keep the mapper's poses (uncalibrated) instead of posing each shot on its ring");
+  sub->add_flag("--turntable-adjustment", command->turntable_adjustment,
+                "Pose every shot with the turntable bundle adjustment (one axis, the angles "
+                "held near the commanded ones)");
   sub->add_option("--neighbours", command->neighbours,
                   "Match each image with this many on either side")
       ->check(CLI::Range(1, 1000));

@@ -1,6 +1,8 @@
 // Read-only access to the parts of a COLMAP database (SQLite) that the pipeline needs: which id
-// COLMAP gave each image, and how many verified matches each image pair has.
+// COLMAP gave each image, its keypoints, and the verified matches of each image pair.
 #pragma once
+
+#include <Eigen/Core>
 
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +41,15 @@ class ColmapDatabase {
 
   // Verified pairs with at least one inlier, keyed by (smaller image id, larger image id).
   std::map<std::pair<uint32_t, uint32_t>, VerifiedPair> verified_pairs() const;
+
+  // The keypoints' positions in an image, pixels (COLMAP's: the top-left pixel's centre at 0.5,
+  // 0.5); empty when it has none. Throws std::runtime_error for a malformed blob.
+  std::vector<Eigen::Vector2d> keypoints(uint32_t image_id) const;
+
+  // The inlier matches of every verified pair, keyed as verified_pairs(): (keypoint index in the
+  // first image, in the second). Throws std::runtime_error for a malformed blob.
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<std::pair<uint32_t, uint32_t>>>
+  inlier_matches() const;
 
  private:
   std::filesystem::path path_;

@@ -71,6 +71,26 @@ Metrics compute_metrics(const scanfolder::ScanInput& input, const sfm::Reconstru
   std::map<std::string, const colmap::Image*> measured_by_name;
   for (const auto& [id, image] : measured.images) measured_by_name[image.name] = &image;
   if (result.mapper_model) m.mapper_registered = static_cast<int>(measured_by_name.size());
+  if (result.mapper_registered && !result.mapper_model) {
+    m.mapper_registered = *result.mapper_registered;
+  }
+  if (result.adjustment) {
+    const sfm::AdjustmentResult& a = *result.adjustment;
+    AdjustmentFigures f;
+    f.started_from = result.adjustment_start;
+    f.points = m.points;
+    f.observations = a.observations;
+    f.rms_error_px = a.rms_error_px;
+    f.angle_sigma_deg = a.angle_sigma_deg;
+    f.slip_deg = a.slip_deg;
+    f.rounds = static_cast<int>(a.rounds.size());
+    f.seconds = a.seconds;
+    f.camera = a.calibration.camera;
+    for (const sfm::AdjustmentResult::Slip& slip : a.slipped) {
+      f.slipped.push_back({input.shots[slip.shot].name, slip.offset_deg});
+    }
+    m.adjustment = f;
+  }
 
   // Shots in capture order; the registered ones feed the ring fit and the reference comparison.
   std::vector<size_t> registered_shots, measured_shots;
@@ -191,6 +211,24 @@ json to_json(const Metrics& m) {
                    {"rms_angle_error_deg", optional_json(m.ring->rms_angle_error_deg)},
                    {"max_abs_angle_error_deg", optional_json(m.ring->max_abs_angle_error_deg)}};
   }
+  doc["adjustment"] = nullptr;
+  if (m.adjustment) {
+    const AdjustmentFigures& a = *m.adjustment;
+    json slipped = json::array();
+    for (const AdjustmentFigures::Slip& slip : a.slipped) {
+      slipped.push_back({{"name", slip.name}, {"offset_deg", slip.offset_deg}});
+    }
+    doc["adjustment"] = {{"started_from", a.started_from},
+                         {"points", a.points},
+                         {"observations", a.observations},
+                         {"rms_error_px", a.rms_error_px},
+                         {"angle_sigma_deg", a.angle_sigma_deg},
+                         {"slip_deg", a.slip_deg},
+                         {"rounds", a.rounds},
+                         {"seconds", a.seconds},
+                         {"camera", a.camera},
+                         {"slipped", slipped}};
+  }
   doc["reference"] = nullptr;
   if (m.reference) {
     const ReferenceFigures& r = *m.reference;
@@ -228,6 +266,12 @@ void print_table(const Metrics& m, std::ostream& out) {
       out << fmt::format("{:<34}{:.3f}° RMS, {:.3f}° max\n", "angle error vs commanded",
                          *m.ring->rms_angle_error_deg, *m.ring->max_abs_angle_error_deg);
     }
+  }
+  if (m.adjustment) {
+    out << fmt::format("{:<34}from {}, {:.3f} px RMS, prior {:.3f}°, {} slipped\n",
+                       "turntable adjustment", m.adjustment->started_from,
+                       m.adjustment->rms_error_px, m.adjustment->angle_sigma_deg,
+                       m.adjustment->slipped.size());
   }
   if (m.reference) {
     out << fmt::format("{:<34}{:.4g} max ({:.2f} % of ring radius), {:.4g} mean\n",

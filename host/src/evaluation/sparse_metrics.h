@@ -44,12 +44,31 @@ struct ReferenceFigures {
   double mean_rotation_error_deg = 0;
 };
 
+// The turntable adjustment's figures ("turntable" mode).
+struct AdjustmentFigures {
+  std::string started_from;
+  size_t points = 0;
+  size_t observations = 0;
+  double rms_error_px = 0;
+  double angle_sigma_deg = 0;  // its prior on each shot's angle
+  double slip_deg = 0;         // shots found further off were posed without it
+  int rounds = 0;
+  double seconds = 0;
+  scanfolder::CameraIntrinsics camera;  // as adjusted
+  struct Slip {
+    std::string name;
+    double offset_deg = 0;  // its adjusted angle's offset from the commanded one
+  };
+  std::vector<Slip> slipped;
+};
+
 struct Metrics {
   std::string mode;
   int images = 0;
   int registered = 0;
   double registered_ratio = 0;
-  // "incremental+ring": how many the mapper registered (the ring poses the others too).
+  // "incremental+ring" and "turntable": how many the mapper registered (the others are posed
+  // too); unset when the mapper did not run or built nothing.
   std::optional<int> mapper_registered;
   size_t points = 0;
   size_t observations = 0;
@@ -64,6 +83,7 @@ struct Metrics {
   // Of the mapper's poses when the final ones were put on its ring; needs >= 3 registered images.
   std::optional<RingFigures> ring;
   std::optional<ReferenceFigures> reference;
+  std::optional<AdjustmentFigures> adjustment;
   std::vector<ShotFigures> shots;
 };
 

@@ -94,6 +94,38 @@ TurntableCalibration calibration_from_model(const scanfolder::ScanInput& input,
                                    "model " + model_dir.string());
 }
 
+// The machine a scan folder was taken on: what scan.json recorded of its profile, and what it did
+// not record (an older scan) from the machine profile file; 0 when neither has it.
+class RecordedMachine {
+ public:
+  RecordedMachine(const fs::path& scan, fs::path profile)
+      : recorded_(scanfolder::read_manifest(scan).profile), profile_(std::move(profile)) {}
+
+  template <typename Field>
+  double value(const char* key, Field profile::MachineProfile::*field) const {
+    if (recorded_.is_object() && recorded_.contains(key) && recorded_[key].is_number()) {
+      return recorded_[key].get<double>();
+    }
+    return file() ? static_cast<double>((*file_).*field) : 0.0;
+  }
+  // The same for a figure the profile computes.
+  double value(const char* key, double (profile::MachineProfile::*computed)() const) const {
+    if (recorded_.is_object() && recorded_.contains(key) && recorded_[key].is_number()) {
+      return recorded_[key].get<double>();
+    }
+    return file() ? ((*file_).*computed)() : 0.0;
+  }
+
+ private:
+  bool file() const {
+    if (!file_ && fs::is_regular_file(profile_)) file_ = profile::load_profile(profile_);
+    return file_.has_value();
+  }
+  nlohmann::json recorded_;
+  fs::path profile_;
+  mutable std::optional<profile::MachineProfile> file_;  // read only for a key scan.json lacks
+};
+
 }  // namespace
 
 SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& out) {
@@ -106,6 +138,24 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
   options.neighbours = command.neighbours;
   options.masks = command.masks;
   options.ring_poses = command.ring_poses;
+  options.turntable_adjustment = command.turntable_adjustment;
+  if (input.is_scan_folder) {
+    const RecordedMachine machine(input.root, command.profile);
+    sfm::NominalTurntable nominal;
+    nominal.camera_distance_mm =
+        machine.value("camera_distance_mm", &profile::MachineProfile::camera_distance_mm);
+    nominal.camera_height_mm =
+        machine.value("camera_height_mm", &profile::MachineProfile::camera_height_mm);
+    nominal.aim_height_mm =
+        machine.value("camera_aim_height_mm", &profile::MachineProfile::camera_aim_height_mm);
+    nominal.focal_px = machine.value("camera_focal_px", &profile::MachineProfile::camera_focal_px);
+    nominal.image_width = static_cast<int>(
+        machine.value("camera_image_width", &profile::MachineProfile::camera_image_width));
+    if (nominal.camera_distance_mm > 0 && nominal.focal_px > 0) options.nominal = nominal;
+    const double sigma =
+        machine.value("angle_sigma_deg", &profile::MachineProfile::angle_sigma_deg);
+    if (sigma > 0) options.adjustment.angle_sigma_deg = sigma;
+  }
   options.threads = command.threads;
   options.colmap = command.colmap;
   options.progress = [&out](const std::string& line) { out << line << std::endl; };
@@ -133,29 +183,6 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
 
 namespace {
 
-// The machine a scan folder was taken on: the geometry scan.json recorded of its profile, what it
-// did not record from the machine profile file (an older scan: the platter's diameter).
-std::optional<TurntableGeometry> turntable_of(const SparseStage& stage,
-                                              const ReconstructCommand& command) {
-  if (!stage.input.is_scan_folder) return std::nullopt;
-  const nlohmann::json recorded = scanfolder::read_manifest(stage.input.root).profile;
-  std::optional<profile::MachineProfile> file;  // read only for a key scan.json lacks
-  const auto value = [&](const char* key, double profile::MachineProfile::*field) {
-    if (recorded.is_object() && recorded.contains(key) && recorded[key].is_number()) {
-      return recorded[key].get<double>();
-    }
-    if (!file && fs::is_regular_file(command.profile))
-      file = profile::load_profile(command.profile);
-    return file ? (*file).*field : 0.0;
-  };
-  TurntableGeometry t;
-  t.camera_distance_mm = value("camera_distance_mm", &profile::MachineProfile::camera_distance_mm);
-  t.camera_height_mm = value("camera_height_mm", &profile::MachineProfile::camera_height_mm);
-  t.platter_diameter_mm =
-      value("platter_diameter_mm", &profile::MachineProfile::platter_diameter_mm);
-  return t;
-}
-
 // The dense stage on the sparse stage's workspace: cloud.ply.
 DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& command,
                             std::ostream& out) {
@@ -164,7 +191,17 @@ DenseResult run_dense_stage(const SparseStage& stage, const ReconstructCommand& 
   options.stereo.image_dir = stage.input.image_dir;
   options.stereo.max_image_size = command.dense_image_size;
   options.remove_platter = stage.input.is_scan_folder && command.remove_platter;
-  if (options.remove_platter) options.turntable = turntable_of(stage, command);
+  if (options.remove_platter) {
+    const RecordedMachine machine(stage.input.root, command.profile);
+    TurntableGeometry t;
+    t.camera_distance_mm =
+        machine.value("camera_distance_mm", &profile::MachineProfile::camera_distance_mm);
+    t.camera_height_mm =
+        machine.value("camera_height_mm", &profile::MachineProfile::camera_height_mm);
+    t.platter_diameter_mm =
+        machine.value("platter_diameter_mm", &profile::MachineProfile::platter_diameter_mm);
+    options.turntable = t;
+  }
   options.clean.dbscan_options.eps = command.dbscan_eps;
   options.clean.dbscan_options.min_points = command.dbscan_min_points;
   options.stereo.colmap = command.colmap;

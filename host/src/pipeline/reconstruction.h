@@ -28,6 +28,8 @@ struct ReconstructCommand {
   bool uncalibrated = false;                          // ignore any turntable calibration
   bool masks = true;
   bool ring_poses = true;  // uncalibrated, with angles: pose the shots on the mapper's ring
+  // With angles: the turntable bundle adjustment poses the shots (--turntable-adjustment).
+  bool turntable_adjustment = false;
   size_t neighbours = 3;
   int threads = 2;
   std::string colmap = "colmap";

@@ -29,6 +29,10 @@ nlohmann::json profile_json(const profile::MachineProfile& p, const fs::path& pa
           {"settle_ms", p.settle_ms},
           {"camera_distance_mm", p.camera_distance_mm},
           {"camera_height_mm", p.camera_height_mm},
+          {"camera_aim_height_mm", p.camera_aim_height_mm},
+          {"camera_focal_px", p.camera_focal_px},
+          {"camera_image_width", p.camera_image_width},
+          {"angle_sigma_deg", p.angle_sigma_deg()},
           {"platter_diameter_mm", p.platter_diameter_mm},
           {"max_object_diameter_mm", p.max_object_diameter_mm},
           {"max_object_height_mm", p.max_object_height_mm}};

@@ -1,5 +1,7 @@
 #include "profile/machine_profile.h"
 
+#include <cmath>
+
 #include <toml++/toml.h>
 
 #include <sstream>
@@ -85,6 +87,16 @@ uint32_t MachineProfile::steps_per_platter_rev() const {
                                gear_motor_teeth);
 }
 
+double MachineProfile::angle_sigma_deg() const {
+  // A DC motor is placed by its encoder, or without one by the pot's 10-bit reading of a turn.
+  const double counts_per_rev = motor_type == MotorType::kStepper ? steps_per_platter_rev()
+                                : encoder_cpr > 0
+                                    ? double(encoder_cpr) * gear_platter_teeth / gear_motor_teeth
+                                    : 1024.0;
+  const double resolution = 360.0 / counts_per_rev;
+  return std::sqrt(resolution * resolution / 12 + gear_backlash_deg * gear_backlash_deg / 4);
+}
+
 MachineProfile load_profile(const std::filesystem::path& path) {
   toml::table root;
   try {
@@ -113,6 +125,7 @@ MachineProfile load_profile(const std::filesystem::path& path) {
   r.integer("dc", "encoder_cpr", &p.encoder_cpr, 0, 1000000);
   r.integer("gear", "motor_teeth", &p.gear_motor_teeth, 1, 1000);
   r.integer("gear", "platter_teeth", &p.gear_platter_teeth, 1, 10000);
+  r.real("gear", "backlash_deg", &p.gear_backlash_deg, 0, 10);
   r.integer("timing", "settle_ms", &p.settle_ms, 0, 10000);
   r.integer("timing", "idle_timeout_ms", &p.idle_timeout_ms, 0, 3600000);
   r.real("platter", "diameter_mm", &p.platter_diameter_mm, 50, 2000);

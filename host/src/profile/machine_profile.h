@@ -25,6 +25,7 @@ struct MachineProfile {
   uint32_t encoder_cpr = 0;
   uint16_t gear_motor_teeth = 16;
   uint16_t gear_platter_teeth = 96;
+  double gear_backlash_deg = 0.1;  // play at the platter, degrees
   uint32_t settle_ms = 250;
   uint32_t idle_timeout_ms = 60000;
   double platter_diameter_mm = 260;
@@ -45,6 +46,11 @@ struct MachineProfile {
   // Motor steps (in the step mode) for one platter revolution; a whole number only when the gear
   // teeth divide evenly, which validation demands.
   uint32_t steps_per_platter_rev() const;
+
+  // How far a shot's true angle may lie from its commanded one (one sigma, degrees): the drive's
+  // resolution at the platter (a rounding: its step over sqrt(12)) and half the gears' backlash.
+  // The turntable adjustment's prior on each angle.
+  double angle_sigma_deg() const;
 };
 
 // Reads and validates a profile; throws std::runtime_error naming the file, key and reason.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -11,6 +12,7 @@
 #include "colmap/database.h"
 #include "sfm/pairs.h"
 #include "util/disk_space.h"
+#include "util/stop_signal.h"
 
 namespace sfm {
 using colmap::Camera;
@@ -42,8 +44,9 @@ void write_lines(const fs::path& path, const std::vector<std::string>& lines) {
 
 // Removes what an earlier run left in the workspace (only the names this pipeline writes).
 void clear_workspace(const fs::path& workspace) {
-  for (const char* name : {"database.db", "image-list.txt", "pairs.txt", "masks", "mvs-masks",
-                           "logs", "mapper", "incremental", "posed", "triangulated", "sparse"}) {
+  for (const char* name :
+       {"database.db", "image-list.txt", "pairs.txt", "masks", "mvs-masks", "logs", "mapper",
+        "incremental", "adjusted", "posed", "triangulated", "sparse"}) {
     fs::remove_all(workspace / name);
   }
 }
@@ -185,6 +188,163 @@ Model triangulate_on_ring(const TurntableCalibration& cal, const scanfolder::Sca
   return read_binary_model(ws / "sparse");
 }
 
+// The incremental mapper's model, principal point refined when the camera is not known:
+// <ws>/mapper, then <ws>/incremental. Throws ColmapError or std::runtime_error when it builds none.
+Model run_mapper(const scanfolder::ScanInput& input, const std::vector<std::string>& names,
+                 const DatabaseIds& ids, const std::vector<double>& angles, bool known_camera,
+                 ColmapRunner& colmap, const ReconstructOptions& options,
+                 ReconstructResult& result) {
+  const fs::path& ws = options.workspace;
+  const fs::path database = ws / "database.db";
+  const std::string threads = std::to_string(options.threads);
+  std::map<IndexPair, VerifiedPair> verified;
+  std::map<uint32_t, size_t> shot_of_image;
+  for (size_t i = 0; i < ids.image_of_shot.size(); ++i) shot_of_image[ids.image_of_shot[i]] = i;
+  for (const auto& [pair, geometry] : ColmapDatabase(database).verified_pairs()) {
+    const size_t a = shot_of_image.at(pair.first), b = shot_of_image.at(pair.second);
+    verified[{std::min(a, b), std::max(a, b)}] = geometry;
+  }
+  std::vector<std::string> map_args = {
+      "--database_path", database.string(), "--image_path", input.image_dir.string(),
+      "--output_path", (ws / "mapper").string(), "--Mapper.num_threads", threads,
+      // Few neighbours see each point on a sparse ring: accept a pose from fewer inliers.
+      "--Mapper.abs_pose_min_num_inliers", "15"};
+  if (known_camera) map_args = concat(map_args, fixed_intrinsics_flags("Mapper.ba_"));
+  const auto initial = choose_initial_pair(angles, verified, options.initial_pair_min_deg,
+                                           options.initial_pair_max_deg);
+  fs::create_directories(ws / "mapper");
+  try {
+    if (initial) {
+      result.initial_pair = {names[initial->first], names[initial->second]};
+      say(options,
+          "mapper: starting from " + names[initial->first] + " and " + names[initial->second]);
+      try {
+        colmap.run("mapping", "mapper",
+                   concat(map_args, {"--Mapper.init_image_id1",
+                                     std::to_string(ids.image_of_shot[initial->first]),
+                                     "--Mapper.init_image_id2",
+                                     std::to_string(ids.image_of_shot[initial->second])}));
+      } catch (const ColmapError&) {
+        // A forced first pair is the only one COLMAP tries, and its own two-view check can
+        // still reject it (seen on simulator scans): let COLMAP choose among all pairs.
+        say(options, "mapper: no model from that pair; letting COLMAP choose the first pair");
+        result.initial_pair.reset();
+        fs::remove_all(ws / "mapper");
+        fs::create_directories(ws / "mapper");
+        colmap.run("mapping-any-pair", "mapper", map_args);
+      }
+    } else {
+      colmap.run("mapping", "mapper", map_args);
+    }
+  } catch (const ColmapError& e) {
+    throw ColmapError(std::string(e.what()) +
+                      "\nThe mapper found no starting pair (too little texture?). Calibrate the "
+                      "turntable (scanhost calibrate) so that poses come from the commanded "
+                      "angles.");
+  }
+  const fs::path best = pick_mapper_model(ws / "mapper");
+  const fs::path mapped = ws / "incremental";
+  if (known_camera) {
+    copy_model(best, mapped);
+  } else {
+    // COLMAP's mapper keeps the principal point at the image centre; a real one is often
+    // pixels away, which tilts every camera by as much (0.7° on Middlebury's temple). A last
+    // bundle adjustment that frees it removes that error.
+    fs::create_directories(mapped);
+    colmap.run("refinement", "bundle_adjuster",
+               {"--input_path", best.string(), "--output_path", mapped.string(),
+                "--BundleAdjustment.refine_principal_point", "1"});
+  }
+  return read_binary_model(mapped);
+}
+
+// The scan's camera as the profile states it, scaled to the images' size: where the adjustment
+// starts for a scan folder that does not state its own.
+scanfolder::CameraIntrinsics nominal_camera(const NominalTurntable& nominal,
+                                            const scanfolder::ScanInput& input) {
+  const fs::path first = input.image_dir / input.shots.front().name;
+  const cv::Mat image = cv::imread(first.string(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) throw std::runtime_error(first.string() + ": cannot be decoded as an image");
+  scanfolder::CameraIntrinsics camera;
+  camera.model = "SIMPLE_RADIAL";
+  camera.width = image.cols;
+  camera.height = image.rows;
+  const double scale = nominal.image_width > 0 ? double(image.cols) / nominal.image_width : 1.0;
+  camera.fx = camera.fy = nominal.focal_px * scale;
+  camera.cx = image.cols / 2.0;
+  camera.cy = image.rows / 2.0;
+  return camera;
+}
+
+// Poses every shot with the turntable adjustment from the best of `starts` (the one whose points
+// fit best: from the profile's placement, the wrong turning sense fits a mirror image whose
+// focal length runs off towards an affine camera, at a larger error): <ws>/adjusted, then
+// <ws>/sparse, returned.
+Model adjust_on_turntable(const std::vector<TurntableCalibration>& starts,
+                          const std::string& started_from, const scanfolder::ScanInput& input,
+                          ColmapRunner& colmap, const ReconstructOptions& options,
+                          ReconstructResult& result, bool rough_start = false) {
+  const fs::path& ws = options.workspace;
+  AdjustmentOptions adjustment = options.adjustment;
+  adjustment.rough_start = rough_start;
+  adjustment.refine_intrinsics = !input.camera;
+  adjustment.threads = std::max(1, options.threads);
+  std::optional<TurntablePoses> best;
+  std::string failures;
+  for (const TurntableCalibration& start : starts) {
+    try {
+      TurntablePoses poses = pose_on_turntable(ws / "database.db", input, start, adjustment);
+      if (!best || poses.adjustment.rms_error_px < best->adjustment.rms_error_px) {
+        best = std::move(poses);
+      }
+    } catch (const std::runtime_error& e) {
+      failures += std::string(failures.empty() ? "" : "; ") + e.what();
+    }
+  }
+  if (!best) throw std::runtime_error("the turntable adjustment posed nothing: " + failures);
+  AdjustmentResult& adjusted = best->adjustment;
+  say(options, fmt::format("turntable adjustment: from {}, {} points, {:.2f} px RMS, angles "
+                           "within {:.3f}° of the commanded ones ({:.3f}° RMS), {:.1f} s",
+                           started_from, adjusted.points.size(), adjusted.rms_error_px,
+                           adjusted.calibration.max_abs_angle_error_deg,
+                           adjusted.calibration.rms_angle_error_deg, adjusted.seconds));
+  for (const AdjustmentResult::Slip& slip : adjusted.slipped) {
+    say(options, fmt::format("turntable adjustment: {} is {:+.2f}° off its commanded angle (more "
+                             "than {:.2f}°): posed where its images put it, without the prior",
+                             input.shots[slip.shot].name, slip.offset_deg, adjustment.slip_deg));
+  }
+  std::ofstream log(ws / "logs" / "turntable-adjustment.log");
+  log << fmt::format("started from {}: {} points, {} observations, {:.3f} px RMS, {:.2f} s\n",
+                     started_from, adjusted.points.size(), adjusted.observations,
+                     adjusted.rms_error_px, adjusted.seconds);
+  log << "round threshold_px points iterations seconds\n";
+  for (size_t r = 0; r < adjusted.rounds.size(); ++r) {
+    const AdjustmentResult::Round& round = adjusted.rounds[r];
+    log << fmt::format("{} {:.1f} {} {} {:.2f}\n", r, round.threshold_px, round.points,
+                       round.iterations, round.seconds);
+  }
+  log << "shot commanded_deg turn_deg angle_error_deg slipped\n";
+  for (size_t i = 0; i < input.shots.size(); ++i) {
+    log << fmt::format(
+        "{} {:.4f} {:.4f} {:.4f} {}\n", input.shots[i].name, *input.shots[i].commanded_deg,
+        adjusted.turn_deg[i], adjusted.angle_error_deg[i],
+        std::any_of(adjusted.slipped.begin(), adjusted.slipped.end(),
+                    [i](const AdjustmentResult::Slip& slip) { return slip.shot == i; })
+            ? 1
+            : 0);
+  }
+  write_text_model(best->model, ws / "adjusted");
+  fs::create_directories(result.model_dir);
+  colmap.run("model-conversion", "model_converter",
+             {"--input_path", (ws / "adjusted").string(), "--output_path",
+              result.model_dir.string(), "--output_type", "BIN"});
+  adjusted.points.clear();
+  adjusted.points.shrink_to_fit();
+  result.adjustment = std::move(adjusted);
+  result.adjustment_start = started_from;
+  result.mode = "turntable";
+  return read_binary_model(result.model_dir);
+}
 }  // namespace
 
 std::optional<TurntableCalibration> ring_for_poses(const scanfolder::ScanInput& input,
@@ -299,80 +459,61 @@ ReconstructResult reconstruct(const scanfolder::ScanInput& input,
               "--SiftMatching.num_threads", threads});
 
   result.model_dir = ws / "sparse";
-  if (options.calibration) {
+  const bool adjust = options.turntable_adjustment && input.has_angles();
+  if (options.calibration && adjust) {
+    result.model = adjust_on_turntable({*options.calibration}, "the turntable calibration", input,
+                                       colmap, options, result);
+  } else if (options.calibration) {
     result.mode = "calibrated";
     result.model = triangulate_on_ring(*options.calibration, input, names, ids, colmap, options);
   } else {
     result.mode = "incremental";
-    std::map<IndexPair, VerifiedPair> verified;
-    std::map<uint32_t, size_t> shot_of_image;
-    for (size_t i = 0; i < ids.image_of_shot.size(); ++i) shot_of_image[ids.image_of_shot[i]] = i;
-    for (const auto& [pair, geometry] : ColmapDatabase(database).verified_pairs()) {
-      const size_t a = shot_of_image.at(pair.first), b = shot_of_image.at(pair.second);
-      verified[{std::min(a, b), std::max(a, b)}] = geometry;
-    }
-    std::vector<std::string> map_args = {
-        "--database_path", database.string(), "--image_path", input.image_dir.string(),
-        "--output_path", (ws / "mapper").string(), "--Mapper.num_threads", threads,
-        // Few neighbours see each point on a sparse ring: accept a pose from fewer inliers.
-        "--Mapper.abs_pose_min_num_inliers", "15"};
-    if (known_camera) map_args = concat(map_args, fixed_intrinsics_flags("Mapper.ba_"));
-    const auto initial = choose_initial_pair(angles, verified, options.initial_pair_min_deg,
-                                             options.initial_pair_max_deg);
-    fs::create_directories(ws / "mapper");
+    std::optional<Model> mapper_model;
     try {
-      if (initial) {
-        result.initial_pair = {names[initial->first], names[initial->second]};
-        say(options,
-            "mapper: starting from " + names[initial->first] + " and " + names[initial->second]);
-        try {
-          colmap.run("mapping", "mapper",
-                     concat(map_args, {"--Mapper.init_image_id1",
-                                       std::to_string(ids.image_of_shot[initial->first]),
-                                       "--Mapper.init_image_id2",
-                                       std::to_string(ids.image_of_shot[initial->second])}));
-        } catch (const ColmapError&) {
-          // A forced first pair is the only one COLMAP tries, and its own two-view check can
-          // still reject it (seen on simulator scans): let COLMAP choose among all pairs.
-          say(options, "mapper: no model from that pair; letting COLMAP choose the first pair");
-          result.initial_pair.reset();
-          fs::remove_all(ws / "mapper");
-          fs::create_directories(ws / "mapper");
-          colmap.run("mapping-any-pair", "mapper", map_args);
-        }
-      } else {
-        colmap.run("mapping", "mapper", map_args);
-      }
-    } catch (const ColmapError& e) {
-      throw ColmapError(std::string(e.what()) +
-                        "\nThe mapper found no starting pair (too little texture?). Calibrate the "
-                        "turntable (scanhost calibrate) so that poses come from the commanded "
-                        "angles.");
+      mapper_model =
+          run_mapper(input, names, ids, angles, known_camera.has_value(), colmap, options, result);
+    } catch (const util::Interrupted&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      if (!adjust || !options.nominal) throw;
+      say(options, std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
+      say(options,
+          "mapper: no model; the turntable adjustment starts from the profile's camera "
+          "placement");
+      result.initial_pair.reset();
     }
-    const fs::path best = pick_mapper_model(ws / "mapper");
-    const fs::path mapped = ws / "incremental";
-    if (known_camera) {
-      copy_model(best, mapped);
-    } else {
-      // COLMAP's mapper keeps the principal point at the image centre; a real one is often
-      // pixels away, which tilts every camera by as much (0.7° on Middlebury's temple). A last
-      // bundle adjustment that frees it removes that error.
-      fs::create_directories(mapped);
-      colmap.run("refinement", "bundle_adjuster",
-                 {"--input_path", best.string(), "--output_path", mapped.string(),
-                  "--BundleAdjustment.refine_principal_point", "1"});
-    }
-    Model mapper_model = read_binary_model(mapped);
-    if (const auto ring = ring_for_poses(input, mapper_model, options)) {
+    const std::optional<TurntableCalibration> ring =
+        mapper_model ? ring_for_poses(input, *mapper_model, options) : std::nullopt;
+    if (mapper_model) result.mapper_registered = static_cast<int>(mapper_model->images.size());
+    if (adjust && ring) {
+      result.model =
+          adjust_on_turntable({*ring}, "the mapper's ring", input, colmap, options, result);
+    } else if (adjust && options.nominal) {
+      const scanfolder::CameraIntrinsics camera =
+          input.camera ? *input.camera : nominal_camera(*options.nominal, input);
+      // The profile cannot say which way the motor is wired: both senses are tried.
+      result.model = adjust_on_turntable({nominal_turntable(*options.nominal, camera, -1),
+                                          nominal_turntable(*options.nominal, camera, 1)},
+                                         "the profile's camera placement", input, colmap, options,
+                                         result, true);
+    } else if (ring) {
       result.mode = "incremental+ring";
       result.model = triangulate_on_ring(*ring, input, names, ids, colmap, options);
       result.mapper_model = std::move(mapper_model);
     } else {
-      copy_model(mapped, result.model_dir);
-      result.model = std::move(mapper_model);
+      copy_model(ws / "incremental", result.model_dir);
+      result.model = std::move(*mapper_model);
     }
   }
   result.stages = colmap.timings();
+  if (result.adjustment) {
+    // The adjustment runs in this process: its time goes before the model's conversion.
+    const auto conversion = std::find_if(
+        result.stages.begin(), result.stages.end(),
+        [](const colmap::StageTiming& stage) { return stage.name == "model-conversion"; });
+    result.stages.insert(conversion, {"turntable-adjustment", result.adjustment->seconds,
+                                      ws / "logs" / "turntable-adjustment.log"});
+  }
   return result;
 }
 

@@ -1,14 +1,17 @@
 // Turntable-aware structure from motion with the COLMAP 3.8 program: masks, feature extraction,
-// matching of turntable neighbours only, then either the incremental mapper started from a pair
-// well apart in angle, or (with a turntable calibration) poses from the commanded angles,
-// triangulation and bundle adjustment. With commanded angles, the mapper's result is itself
-// fitted with a ring and every shot posed on it: the turntable's one rotation axis and the
-// stepper's angles are stronger than each view's own pose (Middlebury's temple: 0.31-0.56° max
-// rotation error from the mapper, 0.19-0.31° on its ring).
+// matching of turntable neighbours only, then the poses. With commanded angles and asked to
+// (`turntable_adjustment`), the turntable bundle adjustment (sfm/turntable_adjustment.h) poses
+// every shot on one axis: it starts from the
+// turntable calibration when there is one, else from the ring fitted to the incremental mapper's
+// model (its first pair well apart in angle), else from the profile's camera placement (a scan
+// the mapper cannot start on). Otherwise the mapper's
+// poses, put on its ring when they make one, or (calibrated) the poses at the commanded angles
+// with the points triangulated and adjusted.
 //
 // Workspace layout: database.db, image-list.txt, pairs.txt, masks/, logs/<stage>.log, mapper/
-// (the mapper's models) and incremental/ (the one kept, principal point refined), posed/ +
-// triangulated/ (poses from a ring), and sparse/: the final model.
+// (the mapper's models) and incremental/ (the one kept, principal point refined), adjusted/ (the
+// turntable adjustment's text model), posed/ + triangulated/ (poses from a ring), and sparse/:
+// the final model.
 #pragma once
 
 #include <filesystem>
@@ -21,7 +24,9 @@
 #include "colmap/runner.h"
 #include "scanfolder/scan_input.h"
 #include "sfm/masks.h"
+#include "sfm/turntable_adjustment.h"
 #include "sfm/turntable_calibration.h"
+#include "sfm/turntable_poses.h"
 
 namespace sfm {
 
@@ -31,6 +36,10 @@ struct ReconstructOptions {
   size_t neighbours = 3;   // each shot is matched with this many on either side in angle
   bool masks = true;       // object masks from the background
   bool ring_poses = true;  // incremental with commanded angles: pose the shots on the fitted ring
+  // With commanded angles: the turntable adjustment poses the shots.
+  bool turntable_adjustment = false;
+  AdjustmentOptions adjustment;             // refine_intrinsics is set from what is known
+  std::optional<NominalTurntable> nominal;  // where it starts without a calibration or a ring
   MaskOptions mask_options;
   int threads = 2;                   // for COLMAP's extraction, matching and mapping; -1: all cores
   double initial_pair_min_deg = 20;  // the mapper's first pair is this far apart at least...
@@ -41,7 +50,9 @@ struct ReconstructOptions {
 
 struct ReconstructResult {
   colmap::Model model;
-  std::string mode;  // "incremental", "incremental+ring" (posed on its ring) or "calibrated"
+  // "turntable" (the turntable adjustment), "incremental", "incremental+ring" (posed on its
+  // ring) or "calibrated" (poses at the commanded angles)
+  std::string mode;
   std::vector<colmap::StageTiming> stages;
   std::optional<MaskSummary> masks;
   size_t pairs = 0;                                                 // image pairs matched
@@ -50,6 +61,11 @@ struct ReconstructResult {
   // "incremental+ring": the mapper's model, with the poses the images alone gave (the ring and
   // each shot's angle error are measured on it).
   std::optional<colmap::Model> mapper_model;
+  // "turntable": the adjustment's figures (its points dropped: they are the model's), where it
+  // started, and how many shots the mapper registered when it ran.
+  std::optional<AdjustmentResult> adjustment;
+  std::string adjustment_start;
+  std::optional<int> mapper_registered;
 };
 
 // Runs the whole sparse reconstruction. Throws colmap::ColmapError (stage failed, colmap missing)

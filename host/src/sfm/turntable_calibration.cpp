@@ -113,7 +113,11 @@ Eigen::Vector3d median_point(const Model& model) {
 }  // namespace
 
 Pose TurntableCalibration::pose_at(double commanded_deg, bool upside_down) const {
-  const Eigen::Matrix3d turn = rotation_about_z(angle_sign * commanded_deg);
+  return pose_at_turn(angle_sign * commanded_deg, upside_down);
+}
+
+Pose TurntableCalibration::pose_at_turn(double turn_deg, bool upside_down) const {
+  const Eigen::Matrix3d turn = rotation_about_z(turn_deg);
   const Eigen::Matrix3d at_zero = !upside_down          ? rotation_at_zero
                                   : upside_down_at_zero ? *upside_down_at_zero
                                                         : roll(true) * rotation_at_zero;

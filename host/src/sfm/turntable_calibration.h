@@ -36,6 +36,9 @@ struct TurntableCalibration {
   // The camera's pose in the turntable frame at a commanded angle; upside_down turns the camera
   // 180° about its optical axis.
   geometry::Pose pose_at(double commanded_deg, bool upside_down = false) const;
+  // The same at the camera's own angle about z (angle_sign * commanded when the platter went
+  // where it was sent; the turntable adjustment measures it).
+  geometry::Pose pose_at_turn(double turn_deg, bool upside_down = false) const;
 };
 
 // Fits the calibration from >= 3 posed shots (poses world to camera, one commanded angle and one
