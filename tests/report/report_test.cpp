@@ -9,6 +9,8 @@
 #include <regex>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "pipeline/reconstruction.h"
 #include "report/html_page.h"
 #include "report/report.h"
@@ -288,9 +290,11 @@ TEST(Spin, EncodesOneAnimationFramePerView) {
 
 // A plain folder of two images and a workspace whose cloud.ply is broken.
 struct BrokenWorkspace {
-  fs::path root =
-      fs::temp_directory_path() /
-      ("report-broken-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  // One folder per test and process: ctest runs this file's tests side by side.
+  fs::path root = fs::temp_directory_path() /
+                  ("report-broken-" +
+                   std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                   "-" + std::to_string(::getpid()));
   BrokenWorkspace() {
     fs::remove_all(root);
     fs::create_directories(root / "images");

@@ -1,8 +1,11 @@
 // bench-sfm: the sparse stage against plain COLMAP (feature_extractor, exhaustive_matcher, mapper:
 // no masks, no pair list, no turntable) on the same images, in one run, and against plain COLMAP
 // given this stage's object masks (where the unmasked run fails on the still background, this one
-// still times exhaustive matching against the pair list). Prints name=value lines: wall time,
-// registered images and mean reprojection error of each, and the wall-time ratios.
+// still times exhaustive matching against the pair list). The sparse stage runs twice: with the
+// turntable adjustment (the default) and with the shots posed on the mapper's ring (the mode
+// before it, --ring-poses). Prints name=value lines: wall time, registered images, mean
+// reprojection error and (with a reference) the largest rotation error of each, the ratios, and
+// the adjustment's own seconds against its target (5 s for 80 shots).
 //
 //   bench_sfm IMAGE_DIR ANGLE_LIST [REFERENCE_PAR_TXT] [NAME]
 //   bench_sfm --sim SHOTS      (a scan of SHOTS images rendered by the simulator, 640x480)
@@ -95,6 +98,10 @@ void print(const std::string& prefix, const evaluation::Metrics& m, double secon
             << prefix << "_registered=" << m.registered << '\n'
             << prefix << "_points=" << m.points << '\n'
             << prefix << "_reprojection_px=" << m.mean_reprojection_error_px << '\n';
+  if (m.reference) {
+    std::cout << prefix << "_max_rotation_error_deg=" << m.reference->max_rotation_error_deg
+              << '\n';
+  }
   // Posed on the mapper's ring: how many the mapper itself registered.
   if (m.mapper_registered) {
     std::cout << prefix << "_mapper_registered=" << *m.mapper_registered << '\n';
@@ -130,6 +137,7 @@ int main(int argc, char** argv) {
     }
     command.out = ws / "ours";
     command.uncalibrated = true;
+    command.ground_truth = reference;
     scanfolder::ScanInput input = scanfolder::open_input(command.input);
     if (command.angles)
       scanfolder::apply_angles(input, scanfolder::read_angle_list(*command.angles));
@@ -142,12 +150,33 @@ int main(int argc, char** argv) {
     print("colmap_exhaustive_masked", masked, masked_s);
     try {
       const evaluation::Metrics turntable = ours(command, &ours_s);
-      print("scanhost_incremental", turntable, ours_s);
-      std::cout << "speedup_incremental=" << plain_s / ours_s << '\n'
-                << "speedup_incremental_vs_masked=" << masked_s / ours_s << '\n';
-    } catch (const colmap::ColmapError&) {
-      // The mapper cannot start on this set (dinoSparseRing): nothing registered.
-      std::cout << "scanhost_incremental_registered=0\n";
+      print("scanhost_turntable", turntable, ours_s);
+      std::cout << "speedup_turntable=" << plain_s / ours_s << '\n'
+                << "speedup_turntable_vs_masked=" << masked_s / ours_s << '\n';
+      pipeline::ReconstructCommand ring_command = command;
+      ring_command.poses = pipeline::ReconstructCommand::Poses::kRing;
+      ring_command.out = ws / "ring";
+      double ring_s = 0;
+      const evaluation::Metrics ring = ours(ring_command, &ring_s);
+      print("scanhost_ring", ring, ring_s);
+      if (turntable.reference && ring.reference && ring.reference->max_rotation_error_deg > 0) {
+        std::cout << "rotation_error_ratio_turntable_vs_ring="
+                  << turntable.reference->max_rotation_error_deg /
+                         ring.reference->max_rotation_error_deg
+                  << '\n';
+      }
+      if (turntable.adjustment) {
+        // The target: 5 s for 80 shots, in proportion for fewer.
+        const double target = 5.0 * static_cast<double>(input.shots.size()) / 80;
+        std::cout << "turntable_adjustment_seconds=" << turntable.adjustment->seconds << '\n'
+                  << "target_adjustment_seconds=" << target << '\n'
+                  << "meets_adjustment_seconds="
+                  << (turntable.adjustment->seconds <= target ? "yes" : "no") << '\n';
+      }
+    } catch (const std::runtime_error& e) {
+      // The mapper cannot start on this set (dinoSparseRing) and no profile places the camera.
+      std::cout << "scanhost_turntable_registered=0\n";
+      std::cerr << "bench_sfm: " << e.what() << '\n';
     }
 
     if (reference) {

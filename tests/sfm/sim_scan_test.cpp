@@ -26,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr int kShots = 80;  // the product's default scan
 
-TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
+TEST(SimScan, EightyShotsOfTheBunnyArePosedWithinFiveHundredthsOfADegree) {
   SFM_REQUIRE_COLMAP();
   const fs::path bunny = sfm_test::bunny_mesh();
   if (!fs::is_regular_file(bunny)) GTEST_SKIP() << "reference data missing: " << bunny;
@@ -47,19 +47,21 @@ TEST(SimScan, EightyShotsOfTheBunnyRegisterWithinTwoTenthsOfADegree) {
   const evaluation::Metrics& m = stage.metrics;
   std::ostringstream table;
   evaluation::print_table(m, table);
-  EXPECT_EQ(m.mode, "incremental+ring") << progress.str();
+  EXPECT_EQ(m.mode, "turntable") << progress.str();
+  ASSERT_TRUE(m.adjustment) << table.str();
+  EXPECT_TRUE(m.adjustment->slipped.empty()) << table.str();
   EXPECT_EQ(m.mapper_registered, kShots) << table.str();
   EXPECT_EQ(m.registered, kShots) << table.str();
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
   ASSERT_TRUE(m.ring && m.ring->max_abs_angle_error_deg) << table.str();
   ASSERT_TRUE(m.reference) << table.str();
-  // Measured 0.08-0.11° max (0.04-0.05° RMS); rotations 0.03° posed on the ring (0.14° with the
-  // mapper's poses), reprojection 0.66 px on the ring (0.45 px). Fewer shots do worse: each feature
-  // is seen by fewer views, and SIFT's positions are biased by shading that stays put while the
-  // object turns under the fixed light (24 shots of the vase, a surface of revolution: 0.23-0.31°;
-  // 80 shots of it: 0.13°).
-  EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.2) << table.str();
-  EXPECT_LE(m.reference->max_rotation_error_deg, 0.3) << table.str();
+  // The turntable adjustment: measured 0.027-0.036° max (the issue asks 0.05°); posed on the
+  // mapper's ring instead, 0.08-0.11°, with the mapper's own poses 0.14° in rotation. Fewer shots
+  // do worse: each feature is seen by fewer views, and SIFT's positions are biased by shading that
+  // stays put while the object turns under the fixed light.
+  EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.05) << table.str();
+  EXPECT_LE(m.reference->max_rotation_error_deg, 0.1) << table.str();
+  EXPECT_LE(m.reference->max_position_error_ratio, 0.001) << table.str();
   std::cout << table.str();
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "reconstruction" / pipeline::kWorkspaceMarker));
 

@@ -60,11 +60,14 @@ void add_reconstruct_command(CLI::App& app, int* exit_code) {
   sub->add_flag("--uncalibrated", command->uncalibrated, "Ignore any turntable calibration");
   sub->add_flag("!--no-masks", command->masks,
                 "Extract features everywhere, not only on the object");
-  sub->add_flag("!--mapper-poses", command->ring_poses,
-                "Keep the mapper's poses (uncalibrated) instead of posing each shot on its ring");
-  sub->add_flag("--turntable-adjustment", command->turntable_adjustment,
-                "Pose every shot with the turntable bundle adjustment (one axis, the angles "
-                "held near the commanded ones)");
+  sub->add_flag_callback(
+         "--mapper-poses",
+         [command] { command->poses = pipeline::ReconstructCommand::Poses::kMapper; },
+         "Keep COLMAP's mapper's poses instead of the turntable adjustment's")
+      ->excludes(sub->add_flag_callback(
+          "--ring-poses",
+          [command] { command->poses = pipeline::ReconstructCommand::Poses::kRing; },
+          "Pose each shot on the ring fitted to the mapper's poses, without the adjustment"));
   sub->add_option("--neighbours", command->neighbours,
                   "Match each image with this many on either side")
       ->check(CLI::Range(1, 1000));

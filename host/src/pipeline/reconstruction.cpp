@@ -137,8 +137,8 @@ SparseStage run_sparse_stage(const ReconstructCommand& command, std::ostream& ou
   claim_workspace(stage.workspace, input.is_scan_folder && !command.out);
   options.neighbours = command.neighbours;
   options.masks = command.masks;
-  options.ring_poses = command.ring_poses;
-  options.turntable_adjustment = command.turntable_adjustment;
+  options.turntable_adjustment = command.poses == ReconstructCommand::Poses::kTurntable;
+  options.ring_poses = command.poses != ReconstructCommand::Poses::kMapper;
   if (input.is_scan_folder) {
     const RecordedMachine machine(input.root, command.profile);
     sfm::NominalTurntable nominal;

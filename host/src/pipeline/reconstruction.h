@@ -27,9 +27,11 @@ struct ReconstructCommand {
   std::filesystem::path profile = default_profile();  // the machine the scan was taken on
   bool uncalibrated = false;                          // ignore any turntable calibration
   bool masks = true;
-  bool ring_poses = true;  // uncalibrated, with angles: pose the shots on the mapper's ring
-  // With angles: the turntable bundle adjustment poses the shots (--turntable-adjustment).
-  bool turntable_adjustment = false;
+  // How shots with angles are posed: the turntable adjustment; the mapper's poses put on their
+  // ring (--ring-poses, as before the adjustment); the mapper's poses as they are
+  // (--mapper-poses).
+  enum class Poses { kTurntable, kRing, kMapper };
+  Poses poses = Poses::kTurntable;
   size_t neighbours = 3;
   int threads = 2;
   std::string colmap = "colmap";

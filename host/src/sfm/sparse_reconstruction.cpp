@@ -485,10 +485,21 @@ ReconstructResult reconstruct(const scanfolder::ScanInput& input,
     const std::optional<TurntableCalibration> ring =
         mapper_model ? ring_for_poses(input, *mapper_model, options) : std::nullopt;
     if (mapper_model) result.mapper_registered = static_cast<int>(mapper_model->images.size());
+    bool adjusted = false;
     if (adjust && ring) {
-      result.model =
-          adjust_on_turntable({*ring}, "the mapper's ring", input, colmap, options, result);
-    } else if (adjust && options.nominal) {
+      try {
+        result.model =
+            adjust_on_turntable({*ring}, "the mapper's ring", input, colmap, options, result);
+        adjusted = true;
+      } catch (const util::Interrupted&) {
+        throw;
+      } catch (const std::runtime_error& e) {
+        say(options, std::string(e.what()) + "; the shots are posed on the mapper's ring");
+      }
+    }
+    if (adjusted) {
+      // posed
+    } else if (adjust && !ring && options.nominal) {
       const scanfolder::CameraIntrinsics camera =
           input.camera ? *input.camera : nominal_camera(*options.nominal, input);
       // The profile cannot say which way the motor is wired: both senses are tried.

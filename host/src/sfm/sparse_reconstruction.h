@@ -1,10 +1,10 @@
 // Turntable-aware structure from motion with the COLMAP 3.8 program: masks, feature extraction,
-// matching of turntable neighbours only, then the poses. With commanded angles and asked to
-// (`turntable_adjustment`), the turntable bundle adjustment (sfm/turntable_adjustment.h) poses
-// every shot on one axis: it starts from the
+// matching of turntable neighbours only, then the poses. With commanded angles (unless
+// `turntable_adjustment` is off), the turntable bundle adjustment (sfm/turntable_adjustment.h)
+// poses every shot on one axis: it starts from the
 // turntable calibration when there is one, else from the ring fitted to the incremental mapper's
 // model (its first pair well apart in angle), else from the profile's camera placement (a scan
-// the mapper cannot start on). Otherwise the mapper's
+// the mapper cannot start on). Otherwise, or when the adjustment fits too little, the mapper's
 // poses, put on its ring when they make one, or (calibrated) the poses at the commanded angles
 // with the points triangulated and adjusted.
 //
@@ -36,8 +36,8 @@ struct ReconstructOptions {
   size_t neighbours = 3;   // each shot is matched with this many on either side in angle
   bool masks = true;       // object masks from the background
   bool ring_poses = true;  // incremental with commanded angles: pose the shots on the fitted ring
-  // With commanded angles: the turntable adjustment poses the shots.
-  bool turntable_adjustment = false;
+  // With commanded angles: the turntable adjustment poses the shots (false: --mapper-poses).
+  bool turntable_adjustment = true;
   AdjustmentOptions adjustment;             // refine_intrinsics is set from what is known
   std::optional<NominalTurntable> nominal;  // where it starts without a calibration or a ring
   MaskOptions mask_options;

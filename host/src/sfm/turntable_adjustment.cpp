@@ -211,7 +211,7 @@ ceres::Solver::Options solver_options(const AdjustmentOptions& options) {
   solver.linear_solver_type = ceres::DENSE_SCHUR;
   solver.num_threads = std::max(1, options.threads);
   solver.max_num_iterations = 100;
-  solver.function_tolerance = 1e-7;
+  solver.function_tolerance = 1e-6;
   solver.logging_type = ceres::SILENT;
   return solver;
 }
@@ -262,7 +262,7 @@ double measured_turn_deg(const Problem& problem, const State& s, size_t shot,
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem ceres_problem(problem_options);
-  ceres::HuberLoss loss(1.0);
+  ceres::HuberLoss loss(kThresholdsPx[std::size(kThresholdsPx) - 1]);
   State held = s;
   std::vector<Eigen::Vector3d> xyz;
   xyz.reserve(points.size());
@@ -333,7 +333,7 @@ AdjustmentResult adjust_turntable(const TurntableCalibration& start,
                                " tracks at the poses it started from (too few matches, or a "
                                "camera far from where the profile puts it)");
     }
-    const int iterations = adjust(problem, s, points, slipped, std::max(1.0, threshold / 4));
+    const int iterations = adjust(problem, s, points, slipped, threshold);
     result.rounds.push_back(
         {threshold, points.size(), iterations,
          std::chrono::duration<double>(std::chrono::steady_clock::now() - round_began).count()});
