@@ -134,7 +134,7 @@ TEST(TurntableAdjustment, TheSameInputGivesTheSamePoses) {
   }
 }
 
-TEST(TurntableAdjustment, FromTheNominalPlacementTheRightTurningSenseFitsBetter) {
+TEST(TurntableAdjustment, FromTheNominalPlacementTheRightTurningSenseFitsAndTheWrongOneIsRefused) {
   const SyntheticScan scan = synthetic_scan(9);
   sfm::AdjustmentOptions options;
   options.rough_start = true;
@@ -149,13 +149,16 @@ TEST(TurntableAdjustment, FromTheNominalPlacementTheRightTurningSenseFitsBetter)
   for (int i = 0; i < kShots; ++i) {
     EXPECT_NEAR(right.turn_deg[i], scan.true_turn_deg[i], 0.03) << "shot " << i;
   }
-  // The other sense fits a mirror image (the depth reversal of a nearly affine camera): its focal
-  // length runs off and its error is larger. The pipeline keeps the start that fits best.
-  const AdjustmentResult wrong = sfm::adjust_turntable(
-      sfm::nominal_turntable(nominal, camera, 1), scan.shots, scan.tracks, scan.keypoints, options);
   EXPECT_NEAR(right.calibration.camera.fx, scan.truth.camera.fx, 0.03 * scan.truth.camera.fx);
-  EXPECT_GT(wrong.calibration.camera.fx, 10 * scan.truth.camera.fx);
-  EXPECT_GT(wrong.rms_error_px, 1.5 * right.rms_error_px);
+  // The other sense fits a mirror image (the depth reversal of a nearly affine camera): its focal
+  // length runs off, and the start is refused after its first round.
+  try {
+    sfm::adjust_turntable(sfm::nominal_turntable(nominal, camera, 1), scan.shots, scan.tracks,
+                          scan.keypoints, options);
+    FAIL() << "the wrong turning sense was adjusted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("focal length ran"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TurntableAdjustment, TooFewMatchesAreRefusedWithAReason) {

@@ -277,9 +277,8 @@ scanfolder::CameraIntrinsics nominal_camera(const NominalTurntable& nominal,
 }
 
 // Poses every shot with the turntable adjustment from the best of `starts` (the one whose points
-// fit best: from the profile's placement, the wrong turning sense fits a mirror image whose
-// focal length runs off towards an affine camera, at a larger error): <ws>/adjusted, then
-// <ws>/sparse, returned.
+// fit best; from the profile's placement, the wrong turning sense is refused when its focal
+// length runs off): <ws>/adjusted, then <ws>/sparse, returned.
 Model adjust_on_turntable(const std::vector<TurntableCalibration>& starts,
                           const std::string& started_from, const scanfolder::ScanInput& input,
                           ColmapRunner& colmap, const ReconstructOptions& options,

@@ -26,6 +26,10 @@ constexpr double kFirstThresholdOfDiagonal = 0.03;
 constexpr double kThresholdsPx[] = {8, 4, 3, 3};
 // Fewer points than this pose nothing.
 constexpr size_t kMinPoints = 20;
+// A focal length that moves further than this factor from its start is not this turntable's: a
+// start the wrong way round fits a mirror image, whose focal length runs off towards an affine
+// camera's.
+constexpr double kMaxFocalChange = 2;
 
 // The camera's parameters: SIMPLE_RADIAL f, cx, cy, k as COLMAP orders them; PINHOLE fx, fy/fx,
 // cx, cy, so that the pixels' aspect is held while the focal length is adjusted (fx and fy free
@@ -334,6 +338,12 @@ AdjustmentResult adjust_turntable(const TurntableCalibration& start,
                                "camera far from where the profile puts it)");
     }
     const int iterations = adjust(problem, s, points, slipped, threshold);
+    const double focal_change = s.k.p[0] / start.camera.fx;
+    if (!(focal_change < kMaxFocalChange && focal_change > 1 / kMaxFocalChange)) {
+      throw std::runtime_error("the focal length ran from " + std::to_string(start.camera.fx) +
+                               " to " + std::to_string(s.k.p[0]) +
+                               " px: not a turntable seen this way round");
+    }
     result.rounds.push_back(
         {threshold, points.size(), iterations,
          std::chrono::duration<double>(std::chrono::steady_clock::now() - round_began).count()});

@@ -80,7 +80,8 @@ struct AdjustmentResult {
 
 // Adjusts from `start` (its camera, rotation(s) at zero, radius, height and angle sign).
 // `keypoints[shot]` are that shot's keypoints in pixels, which the tracks index. Throws
-// std::runtime_error when too few points fit to pose the shots (the message says how many).
+// std::runtime_error when too few points fit to pose the shots (the message says how many) or
+// the focal length runs off (more than a factor 2: a start the wrong way round).
 AdjustmentResult adjust_turntable(const TurntableCalibration& start,
                                   const std::vector<AdjustmentShot>& shots,
                                   const std::vector<Track>& tracks,
