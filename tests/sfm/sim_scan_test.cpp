@@ -55,10 +55,10 @@ TEST(SimScan, EightyShotsOfTheBunnyArePosedWithinFiveHundredthsOfADegree) {
   EXPECT_LT(m.mean_reprojection_error_px, 1.0);
   ASSERT_TRUE(m.ring && m.ring->max_abs_angle_error_deg) << table.str();
   ASSERT_TRUE(m.reference) << table.str();
-  // The turntable adjustment: measured 0.027-0.036° max (the issue asks 0.05°); posed on the
-  // mapper's ring instead, 0.08-0.11°, with the mapper's own poses 0.14° in rotation. Fewer shots
-  // do worse: each feature is seen by fewer views, and SIFT's positions are biased by shading that
-  // stays put while the object turns under the fixed light.
+  // The turntable adjustment: measured 0.027-0.036° max against the commanded (here the true)
+  // angles, which the issue asks within 0.05°; the mapper's own poses are 0.08-0.11° off them
+  // and 0.14° in rotation. Fewer shots do worse: each feature is seen by fewer views, and SIFT's
+  // positions are biased by shading that stays put while the object turns under the fixed light.
   EXPECT_LE(*m.ring->max_abs_angle_error_deg, 0.05) << table.str();
   EXPECT_LE(m.reference->max_rotation_error_deg, 0.1) << table.str();
   EXPECT_LE(m.reference->max_position_error_ratio, 0.001) << table.str();
