@@ -10,14 +10,14 @@ namespace geometry {
 std::optional<Eigen::Vector3d> triangulate(const std::vector<Pose>& poses,
                                            const std::vector<Eigen::Vector2d>& rays) {
   if (poses.size() < 2 || poses.size() != rays.size()) return std::nullopt;
-  Eigen::MatrixXd system(2 * poses.size(), 4);
+  Eigen::MatrixXd equations(2 * poses.size(), 4);
   for (size_t i = 0; i < poses.size(); ++i) {
     Eigen::Matrix<double, 3, 4> projection;
     projection << poses[i].rotation, poses[i].translation;
-    system.row(2 * i) = rays[i].x() * projection.row(2) - projection.row(0);
-    system.row(2 * i + 1) = rays[i].y() * projection.row(2) - projection.row(1);
+    equations.row(2 * i) = rays[i].x() * projection.row(2) - projection.row(0);
+    equations.row(2 * i + 1) = rays[i].y() * projection.row(2) - projection.row(1);
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(system, Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(equations, Eigen::ComputeFullV);
   const Eigen::Vector4d h = svd.matrixV().col(3);
   if (std::abs(h.w()) < 1e-12) return std::nullopt;
   const Eigen::Vector3d point = h.head<3>() / h.w();
