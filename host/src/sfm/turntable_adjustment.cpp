@@ -149,11 +149,14 @@ struct Problem {
   const Eigen::Vector3d& at_zero(const State& s, size_t shot) const {
     return s.at_zero[shots[shot].upside_down ? 1 : 0];
   }
+  // As TurntableCalibration::pose_at_turn, without copying the calibration for every view of
+  // every track.
   geometry::Pose pose(const State& s, size_t shot) const {
-    TurntableCalibration at = start;
-    at.rotation_at_zero = rotation_of(s.at_zero[0]);
-    at.upside_down_at_zero = rotation_of(s.at_zero[1]);
-    return at.pose_at_turn(s.turn_deg[shot], shots[shot].upside_down);
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(s.turn_deg[shot] * kRadiansPerDegree, Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    return geometry::Pose::from_center(rotation_of(at_zero(s, shot)) * turn.transpose(),
+                                       turn * Eigen::Vector3d(start.radius, 0, start.height));
   }
   // Reprojection error of `point` in a view, pixels; infinite behind the camera.
   double error_px(const State& s, const TrackView& view, const Eigen::Vector3d& point) const {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "colmap/database.h"
+#include "sfm/sparse_reconstruction.h"
 #include "sfm/tracks.h"
 
 namespace sfm {
@@ -90,8 +91,7 @@ TurntablePoses pose_on_turntable(const fs::path& database, const scanfolder::Sca
   camera.width = static_cast<uint64_t>(adjusted.calibration.camera.width);
   camera.height = static_cast<uint64_t>(adjusted.calibration.camera.height);
   const scanfolder::CameraIntrinsics& k = adjusted.calibration.camera;
-  camera.params = k.model == "SIMPLE_RADIAL" ? std::vector<double>{k.fx, k.cx, k.cy, k.k1}
-                                             : std::vector<double>{k.fx, k.fy, k.cx, k.cy};
+  camera.params = colmap_params(k);
   model.cameras[camera.id] = camera;
   for (size_t i = 0; i < shots.size(); ++i) {
     const geometry::Pose pose = adjusted.pose(i, shots[i].upside_down);
